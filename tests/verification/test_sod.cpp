@@ -60,10 +60,11 @@ struct SodResult {
   double energy_error = 0.0;
 };
 
-SodResult run_sod(double scale) {
+SodResult run_sod(double scale, bool own_pressure = false) {
   SodResult r;
   r.scale = scale;
   blastsph::ParsedDeck parsed = blastsph::load_run_spec(bv::source_path("cases/sod/case.toml"), scale);
+  if (own_pressure) parsed.spec.numerics.energy_equation = blastsph::EnergyEquation::own_pressure;
   const auto t0 = std::chrono::steady_clock::now();
   blastsph::Simulation<Geom1D> sim(parsed.spec);
   const auto& P = sim.particles;
@@ -222,4 +223,24 @@ TEST(SodVerification, EnergyErrorBelowHalfPercent) {
   for (const auto& r : sod_results()) {
     EXPECT_LT(std::abs(r.energy_error), 5e-3) << "scale " << r.scale;
   }
+}
+
+// energy_equation = "own_pressure" (docs/theory/sph.md 7): the other
+// conservative split of the pair work. Same bounds as the default form at
+// scale 1 (1.5x the symmetric form's measured L1), energy error below 0.5 %
+// (the form conserves the total exactly in time-continuous form, like the
+// symmetric one), momentum to round-off.
+TEST(SodVerification, OwnPressureEnergyForm) {
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const SodResult r = run_sod(1.0, true);
+  omp_set_num_threads(threads);
+  std::printf("own_pressure, scale 1: L1 rho %.3e u %.3e p %.3e, energy error %.2e\n", r.l1_rho, r.l1_u, r.l1_p,
+              r.energy_error);
+  ASSERT_TRUE(r.ok);
+  EXPECT_LT(r.l1_rho, kBoundFactor * kMeasured[1].rho);
+  EXPECT_LT(r.l1_u, kBoundFactor * kMeasured[1].u);
+  EXPECT_LT(r.l1_p, kBoundFactor * kMeasured[1].p);
+  EXPECT_LT(std::abs(r.energy_error), 5e-3);
+  EXPECT_TRUE(std::abs(r.px) <= 1e-12 * r.p_abs || std::abs(r.px - r.px_leaver_half_kick) <= 1e-12 * r.p_abs);
 }

@@ -56,7 +56,8 @@ void check_output_fields(const RunSpec& spec, Particles<D>& P, const io::DeckTab
 
 /// `solid`: a run with strength also has the erosion columns `failed` (the
 /// energy of the eroded particles, part of `total`) and `failed_mass`
-/// (docs/theory/solids.md 9).
+/// (docs/theory/solids.md 9). Every run ends with the mass and momentum of the
+/// deactivated particles (docs/deck.md 13, `energy.csv`).
 template <int D>
 std::vector<std::string> energy_columns(bool solid) {
   std::vector<std::string> c = {"time", "step", "mass"};
@@ -65,6 +66,8 @@ std::vector<std::string> energy_columns(bool solid) {
   for (const char* s : {"kinetic", "internal", "removed", "total", "relative_error", "released"}) c.emplace_back(s);
   if (solid)
     for (const char* s : {"failed", "failed_mass"}) c.emplace_back(s);
+  c.emplace_back("removed_mass");
+  for (int k = 0; k < D; ++k) c.push_back(std::string("removed_momentum_") + ax[k]);
   return c;
 }
 
@@ -76,6 +79,8 @@ std::vector<double> energy_row(const SolverInterface<D>& s, bool solid) {
   for (double v : {c.kinetic, c.internal, c.removed, c.total(), s.energy_error(), c.released}) r.push_back(v);
   if (solid)
     for (double v : {c.failed, c.failed_mass}) r.push_back(v);
+  r.push_back(c.removed_mass);
+  for (int k = 0; k < D; ++k) r.push_back(c.removed_momentum[k]);
   return r;
 }
 
@@ -122,6 +127,7 @@ int drive(ParsedDeck& parsed, const RunOptions& opt) {
     gauges.record(solver.time(), sim.particles);
   }
   SensorRecorder<D> sensor(spec);  // [wall] (docs/theory/sensor.md 3)
+  const Vec<D> momentum0 = solver.conservation().momentum;
   if (sensor.enabled() && solver.wall_accelerations()) {
     sensor.open(out);
     sensor.record(solver.time(), sim.particles, *solver.wall_accelerations());
@@ -133,9 +139,11 @@ int drive(ParsedDeck& parsed, const RunOptions& opt) {
   const bool solid = solid::any_strength(spec.materials);
   io::CsvWriter energy(out / "energy.csv", energy_columns<D>(solid));
   int snap = 0;
-  auto write_snapshot = [&](const std::string& tag) {
+  // last_good and interrupted states are written even with `vtu = false`:
+  // they are what a failed or stopped run keeps (docs/deck.md [output]).
+  auto write_snapshot = [&](const std::string& tag, bool always = false) {
     const std::string rel = fmt::format("particles/{}.vtu", tag);
-    if (spec.output.vtu) {
+    if (spec.output.vtu || always) {
       io::write_snapshot(out / rel, sim.particles, spec.output.fields, solver.time());
       pvd.add(solver.time(), rel);
     }
@@ -152,7 +160,8 @@ int drive(ParsedDeck& parsed, const RunOptions& opt) {
   bool ok = true;
   const StopSignal stop;  // SIGINT / SIGTERM: finish the step, write, exit 128 + signal
   const double t_end = spec.numerics.t_end;
-  while (!solver.finished() && !stop.pending()) {
+  bool force_fell = false;  // [wall] end_force_fraction reached (docs/deck.md 22)
+  while (!solver.finished() && !stop.pending() && !force_fell) {
     if (solver.steps() >= spec.numerics.max_steps) {
       ok = false;
       break;
@@ -167,8 +176,9 @@ int drive(ParsedDeck& parsed, const RunOptions& opt) {
     if (gauges.enabled()) gauges.record(solver.time(), sim.particles);
     if (sensor.enabled() && solver.wall_accelerations())
       sensor.record(solver.time(), sim.particles, *solver.wall_accelerations());
+    force_fell = sensor.force_has_fallen();
     images.draw_due(solver.time(), sim.particles, say);
-    if (solver.time() >= next_output * (1.0 - 1e-12) || solver.finished()) {
+    if (solver.time() >= next_output * (1.0 - 1e-12) || solver.finished() || force_fell) {
       write_snapshot(fmt::format("{:05d}", snap++));
       while (next_output <= solver.time() * (1.0 + 1e-12)) next_output += spec.output.interval;
     }
@@ -181,6 +191,12 @@ int drive(ParsedDeck& parsed, const RunOptions& opt) {
                                solver.steps(), solver.time(), solver.dt(), particle_steps / wall, hms(eta),
                                lim.criterion, lim.id, lim.material);
     }
+  }
+  if (force_fell) {
+    const std::string why = fmt::format("the total force on the wall fell below {} of its peak at t = {:.6e} s",
+                                        spec.wall->end_force_fraction, solver.time());
+    say("end condition: " + why);
+    summary.set("end_condition", why);
   }
   const double wall = std::chrono::duration<double>(Clock::now() - wall0).count();
   summary.set("steps", solver.steps()).set("time", solver.time()).set("wall_seconds", wall);
@@ -202,7 +218,14 @@ int drive(ParsedDeck& parsed, const RunOptions& opt) {
   }
   if (gauges.enabled()) gauges.finish(spec.title.empty() ? "run" : spec.title);
   if (sensor.enabled()) {
-    summary.set("sensor", sensor.finish());
+    // impulse against momentum (docs/theory/sensor.md 3): the normal momentum
+    // the fluid gained, particles that left the domain included
+    io::JsonObject s = sensor.finish();
+    const auto c = solver.conservation();
+    const double dpn = sensor.normal_component(c.momentum + c.removed_momentum - momentum0);
+    s.set("fluid_normal_momentum_change", dpn);
+    s.set("impulse_balance", dpn != 0.0 ? sensor.total_impulse() / dpn - 1.0 : 0.0);
+    summary.set("sensor", s);
     summary.set("reflected_at_wall", static_cast<std::int64_t>(solver.wall_reflected()));
   }
   if (front.enabled()) {
@@ -224,7 +247,7 @@ int drive(ParsedDeck& parsed, const RunOptions& opt) {
     const int sig = stop.pending();
     const std::string reason = fmt::format("{} received at t = {:.6e} s, step {}", StopSignal::name(sig),
                                            solver.time(), solver.steps());
-    write_snapshot("interrupted");
+    write_snapshot("interrupted", true);
     say("INTERRUPTED: " + reason);
     summary.set("status", "interrupted").set("reason", reason);
     folder.write_summary(summary);
@@ -235,7 +258,7 @@ int drive(ParsedDeck& parsed, const RunOptions& opt) {
   if (!ok) {
     const std::string reason = solver.failure().failed ? solver.failure().reason
                                                        : fmt::format("max_steps = {} reached", spec.numerics.max_steps);
-    write_snapshot("last_good");
+    write_snapshot("last_good", true);
     say("FAILED: " + reason);
     summary.set("status", "failed").set("reason", reason);
     if (solver.failure().particle_id >= 0) summary.set("failed_particle_id", solver.failure().particle_id);

@@ -124,6 +124,14 @@ class SensorRecorder {
   double cell_area() const { return cell_area_; }
   /// Time integral of the normal push of the fluid on the wall [N s].
   double total_impulse() const { return impulse_total_; }
+  /// The deck's end condition (docs/deck.md 22): R_total has peaked and is
+  /// now below `end_force_fraction` of its peak.
+  bool force_has_fallen() const {
+    return enabled_ && w_.end_force_fraction > 0.0 && max_R_.value > 0.0 && t_last_ > max_R_.time &&
+           norm(force_) < w_.end_force_fraction * max_R_.value;
+  }
+  /// Component of a vector along the wall normal (pointing into the fluid).
+  double normal_component(const Vec<D>& v) const { return w_.side * v[w_.axis]; }
 
   /// Writes the two maps and returns the summary object.
   io::JsonObject finish() {

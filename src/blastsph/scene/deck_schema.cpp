@@ -42,6 +42,9 @@ void parse_numerics(const io::DeckTable& t, NumericsConfig& n, double scale) {
   n.interface = t.get_choice("interface", {"contact", "standard"}, "contact") == "contact"
                     ? InterfaceModel::contact
                     : InterfaceModel::standard;
+  n.energy_equation = t.get_choice("energy_equation", {"symmetric", "own_pressure"}, "symmetric") == "symmetric"
+                          ? EnergyEquation::symmetric
+                          : EnergyEquation::own_pressure;
   n.shepard_every = static_cast<int>(t.get_int_or("shepard_every", 0, io::Range::non_negative()));
   n.reorder_every = static_cast<int>(t.get_int_or("reorder_every", 20, io::Range::non_negative()));
   n.t_end = t.get_double("t_end", io::Range::positive());
@@ -243,6 +246,7 @@ void parse_wall(const io::DeckTable& root, RunSpec& spec) {
   w.thickness = t->get_double_or("thickness", band, io::Range::positive());
   w.nx = static_cast<int>(t->get_int_or("nx", 1, io::Range::positive()));
   w.ny = static_cast<int>(t->get_int_or("ny", 1, io::Range::positive()));
+  w.end_force_fraction = t->get_double_or("end_force_fraction", 0.0, io::Range::closed(0.0, 1.0));
   const double c = w.center[static_cast<std::size_t>(w.axis)];
   if (c < spec.domain_min[static_cast<std::size_t>(w.axis)] || c > spec.domain_max[static_cast<std::size_t>(w.axis)])
     throw t->error("center", "the wall plane lies outside the [domain] box");

@@ -77,6 +77,9 @@ struct WallSpec {
   double size[2] = {0.0, 0.0};
   double thickness = 0.0;      ///< crossings less than this behind the plane are put back [m]
   int nx = 1, ny = 1;
+  /// End condition (docs/deck.md 22): the run stops once the total force has
+  /// peaked and fallen below this fraction of its peak; 0 = off.
+  double end_force_fraction = 0.0;
 };
 
 /// A point gauge (docs/theory/sph.md 14): pressure at a fixed position by kernel-

@@ -30,6 +30,11 @@ enum class AxisGradient { consistent, conservative };
 /// contact forms (Parshikov & Medin 2002, default) or the single-material
 /// forms of every other pair. 1d, 2d, 3d only; rz always uses the latter.
 enum class InterfaceModel { contact, standard };
+/// The pressure work in de_i/dt (docs/theory/sph.md 7): half of each pair's
+/// p_i/rho_i^2 + p_j/rho_j^2 (symmetric, Monaghan 1992 eq. 3.10) or the whole
+/// of p_i/rho_i^2 (own pressure, Monaghan 1992 eq. 2.23 form); both conserve
+/// the total energy with the momentum equation.
+enum class EnergyEquation { symmetric, own_pressure };
 
 struct NumericsConfig {
   kernel::KernelType kernel = kernel::KernelType::cubic_spline;
@@ -41,6 +46,7 @@ struct NumericsConfig {
   Integrator integrator = Integrator::leapfrog;
   double cfl = 0.3;
   InterfaceModel interface = InterfaceModel::contact;
+  EnergyEquation energy_equation = EnergyEquation::symmetric;
   int shepard_every = 0;          ///< 0 = off
   int reorder_every = 20;         ///< space-filling-curve reorder period [steps]
   double t_end = 0.0;

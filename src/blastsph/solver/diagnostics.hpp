@@ -16,6 +16,8 @@ struct Conservation {
   double kinetic = 0.0;
   double internal = 0.0;
   double removed = 0.0;   ///< energy carried away by deactivated particles
+  double removed_mass = 0.0;   ///< mass of the deactivated particles (not in `mass`)
+  Vec<D> removed_momentum{};   ///< their momentum when they left (not in `momentum`)
   double released = 0.0;  ///< chemical energy released by the burn (part of internal)
   /// Eroded solid particles (docs/theory/solids.md 9), still in the domain:
   /// their kinetic plus internal energy (not in `kinetic`, `internal`), mass

@@ -17,6 +17,16 @@
 
 namespace blastsph {
 
+namespace {
+/// "(x, y, z)" with 6 significant digits, for the guards' messages.
+template <int D>
+std::string vec_text(const Vec<D>& x) {
+  std::string s = "(";
+  for (int k = 0; k < D; ++k) s += fmt::format("{}{:.6g}", k ? ", " : "", x[k]);
+  return s + ")";
+}
+}  // namespace
+
 template <class G, class K>
 Solver<G, K>::Solver(Particles<D>& particles, std::vector<Material> materials, NumericsConfig cfg,
                      V box_lo, V box_hi)
@@ -178,6 +188,8 @@ template <class G, class K>
 auto Solver<G, K>::conservation() const -> Conservation<D> {
   Conservation<D> c = measure(P_, P_.find_extra(solid::kFailed));
   c.removed = removed_energy_;
+  c.removed_mass = removed_mass_;
+  c.removed_momentum = removed_momentum_;
   c.released = released_energy(P_, mats_);
   return c;
 }
@@ -208,6 +220,8 @@ void Solver<G, K>::deactivate_outside(bool book_step_start) {
       }
       ++deactivated_;
       removed_energy_ += P_.m[i] * (0.5 * norm2(P_.v[i]) + P_.e[i]);
+      removed_mass_ += P_.m[i];
+      removed_momentum_ += P_.m[i] * P_.v[i];
     }
   }
 }
@@ -298,23 +312,27 @@ void Solver<G, K>::step_predictor_corrector(double dt) {
 
 template <class G, class K>
 bool Solver<G, K>::check_state(double dt_used) {
-  for (std::size_t i = 0; i < P_.size(); ++i) {
-    if (!P_.active[i]) continue;
+  auto good = [&](std::size_t i) {
     bool ok = std::isfinite(P_.rho[i]) && P_.rho[i] > 0.0 && std::isfinite(P_.e[i]) &&
               std::isfinite(P_.p[i]) && std::isfinite(P_.h[i]) && P_.h[i] > 0.0;
     for (int k = 0; k < D; ++k) ok = ok && std::isfinite(P_.x[i][k]) && std::isfinite(P_.v[i][k]);
-    if (!ok) {
-      failure_ = {true,
-                  fmt::format("non-finite or non-positive state at step {} (t = {:.6e} s, dt = {:.3e} s): "
-                              "particle id {} material '{}' rho = {:.6e} e = {:.6e} p = {:.6e} h = {:.6e}",
-                              steps_ + 1, t_ + dt_used, dt_used, P_.id[i],
-                              mats_[static_cast<std::size_t>(P_.mat[i])].name, P_.rho[i], P_.e[i],
-                              P_.p[i], P_.h[i]),
-                  P_.id[i]};
-      return false;
-    }
+    return ok;
+  };
+  std::size_t first = P_.size(), bad = 0;
+  for (std::size_t i = 0; i < P_.size(); ++i) {
+    if (!P_.active[i] || good(i)) continue;
+    if (bad++ == 0) first = i;
   }
-  return true;
+  if (bad == 0) return true;
+  const std::size_t i = first;
+  failure_ = {true,
+              fmt::format("non-finite or non-positive state at step {} (t = {:.6e} s, dt = {:.3e} s): "
+                          "particle id {} material '{}' at x = {} (v = {}) rho = {:.6e} e = {:.6e} "
+                          "p = {:.6e} h = {:.6e}; {} particle(s) in all",
+                          steps_ + 1, t_ + dt_used, dt_used, P_.id[i], mats_[static_cast<std::size_t>(P_.mat[i])].name,
+                          vec_text(P_.x[i]), vec_text(P_.v[i]), P_.rho[i], P_.e[i], P_.p[i], P_.h[i], bad),
+              P_.id[i]};
+  return false;
 }
 
 template <class G, class K>
@@ -348,7 +366,8 @@ bool Solver<G, K>::step() {
   const std::size_t refl_before = reflected_;
   const std::size_t wall_refl_before = wall_reflected_;
   const std::size_t axis_before = axis_crossings_;
-  const double removed_before = removed_energy_;
+  const double removed_before = removed_energy_, removed_mass_before = removed_mass_;
+  const V removed_momentum_before = removed_momentum_;
   if (cfg_.integrator == Integrator::leapfrog) step_leapfrog(dt);
   else step_predictor_corrector(dt);
 
@@ -385,6 +404,8 @@ bool Solver<G, K>::step() {
     wall_reflected_ = wall_refl_before;
     axis_crossings_ = axis_before;
     removed_energy_ = removed_before;
+    removed_mass_ = removed_mass_before;
+    removed_momentum_ = removed_momentum_before;
     return false;
   }
   t_ += dt;

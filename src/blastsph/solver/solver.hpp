@@ -109,6 +109,8 @@ class Solver final : public SolverInterface<G::dim> {
   SolidScratch solid_scratch_;
   std::vector<physics::Sym3> s0_;  // deviator at the start (or half) of the step
   double removed_energy_ = 0.0;
+  double removed_mass_ = 0.0;
+  V removed_momentum_{};
   Conservation<D> initial_;
   Failure failure_;
   StageTimes times_;

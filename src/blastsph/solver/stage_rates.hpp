@@ -37,6 +37,7 @@ void stage_rates(Particles<G::dim>& P, const NeighbourSearch<G::dim>& ns,
   // rates of the real particles only; ghosts (index >= n_real) are neighbours
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(n_real);
   const bool contact = cfg.interface == InterfaceModel::contact;
+  const bool own_pressure = cfg.energy_equation == EnergyEquation::own_pressure;
 #pragma omp parallel for schedule(dynamic, 256) if (n > kOmpMinParticles)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     if (!P.active[i]) continue;
@@ -76,11 +77,12 @@ void stage_rates(Particles<G::dim>& P, const NeighbourSearch<G::dim>& ns,
         cont += 2.0 * physics::continuity_pair(P.m[j], rhoj, wg);
         continue;
       }
-      const double f = physics::momentum_pair_factor(pri, P.p[j] / (rhoj * rhoj), visc.pi);
+      const double prj = P.p[j] / (rhoj * rhoj);
+      const double f = physics::momentum_pair_factor(pri, prj, visc.pi);
       const Vec<D> aij = (P.m[j] * f) * gradw;
       acc -= aij;
       if (j >= wall_begin) acc_wall -= aij;
-      de += physics::energy_pair(P.m[j], f, vg);
+      de += physics::energy_pair(P.m[j], physics::energy_pressure_factor(own_pressure, pri, prj) + visc.pi, vg);
       cont += physics::continuity_pair(P.m[j], rhoj, vg);
     }
     P.dv[i] = acc;

@@ -25,6 +25,7 @@
 #include "blastsph/physics/artificial_viscosity.hpp"
 #include "blastsph/physics/axis_repulsion.hpp"
 #include "blastsph/physics/contact_pair.hpp"
+#include "blastsph/physics/energy.hpp"
 #include "blastsph/physics/rz_area.hpp"
 #include "blastsph/physics/rz_ring.hpp"
 #include "blastsph/physics/shepard.hpp"
@@ -135,7 +136,8 @@ struct Rates {
 
 /// Ring formulation, one particle (physics/rz_ring.hpp).
 inline Rates ring_rates(const Particles<2>& P, const NeighbourSearch<2>& ns, const std::vector<Material>& mats,
-                        const RingKernelTable& T, std::size_t i, bool consistent_axis, bool contact) {
+                        const RingKernelTable& T, std::size_t i, bool consistent_axis, bool contact,
+                        bool own_pressure) {
   Rates R;
   const double ri = P.x[i][0], zi = P.x[i][1], vri = P.v[i][0], vzi = P.v[i][1];
   const double hi = P.h[i], rhoi = P.rho[i], ci = P.c[i], mi_mass = P.m[i];
@@ -182,7 +184,9 @@ inline Rates ring_rates(const Particles<2>& P, const NeighbourSearch<2>& ns, con
       div_plane += P.m[j] / rhoj * c.plane_divergence;
       continue;
     }
-    const double F = pri + P.p[j] / (rhoj * rhoj);
+    const double prj = P.p[j] / (rhoj * rhoj);
+    const double F = pri + prj;
+    const double Fe = physics::energy_pressure_factor(own_pressure, pri, prj);
     const double d = physics::ring_velocity_pair(k, vri, vzi, vrj, vzj);
     // viscosity: central pair force in the (r, z) plane (physics/rz_ring.hpp)
     const double gv = visc.pi * k.g_phi_u;
@@ -192,7 +196,7 @@ inline Rates ring_rates(const Particles<2>& P, const NeighbourSearch<2>& ns, con
       acc_p_cons_axis += physics::ring_consistent_pressure_pair(P.m[j], rhoi, rhoj, P.p[i], P.p[j], k);
     }
     acc_z -= P.m[j] * (F * k.dw_dz + gv * dz);
-    de += 0.5 * P.m[j] * (F * d + visc.pi * physics::ring_viscous_work(k, vx));
+    de += 0.5 * P.m[j] * (Fe * d + visc.pi * physics::ring_viscous_work(k, vx));
     cont += P.m[j] / rhoj * d;
     div_plane += P.m[j] / rhoj * physics::ring_plane_velocity_pair(k, vri, vzi, vrj, vzj);
   }
@@ -214,7 +218,7 @@ inline Rates ring_rates(const Particles<2>& P, const NeighbourSearch<2>& ns, con
 /// Area formulation, one particle (physics/rz_area.hpp).
 template <class K>
 Rates area_rates(const Particles<2>& P, const NeighbourSearch<2>& ns, const std::vector<Material>& mats,
-                 std::size_t i, bool contact) {
+                 std::size_t i, bool contact, bool own_pressure) {
   Rates R;
   const Vec<2> xi = P.x[i], vi = P.v[i];
   const double hi = P.h[i], rhoi = P.rho[i], ci = P.c[i];
@@ -253,9 +257,10 @@ Rates area_rates(const Particles<2>& P, const NeighbourSearch<2>& ns, const std:
       cont2 += 2.0 * P.m[j] / etaj * wg;
       continue;
     }
-    const double F = Xi + P.p[j] / (rhoj * etaj) + visc.pi;
+    const double Xj = P.p[j] / (rhoj * etaj);
+    const double F = Xi + Xj + visc.pi;
     acc -= (P.m[j] * F) * gradw;
-    de += 0.5 * P.m[j] * F * vg;
+    de += 0.5 * P.m[j] * (physics::energy_pressure_factor(own_pressure, Xi, Xj) + visc.pi) * vg;
     cont2 += P.m[j] / etaj * vg;
   }
   R.hoop = physics::hoop_strain_rate(vi[0], ri);
@@ -282,13 +287,14 @@ void stage_rates_rz(Particles<2>& P, const NeighbourSearch<2>& ns, const std::ve
   const double axis_r0 = cfg.axis_r0 == AxisR0::spacing ? 1.0 / cfg.h_factor : 1.0;  // r0 / h_i
   const RingKernelTable* T = ring ? &RingKernelTable::shared() : nullptr;  // built on first use
   const bool contact = cfg.interface == InterfaceModel::contact;  // pairs of two materials (docs/theory/rz.md 9)
+  const bool own_pressure = cfg.energy_equation == EnergyEquation::own_pressure;  // docs/theory/sph.md 7
   std::vector<double>& hoop = P.extra_field(rz::hoop_strain_rate_field);
 #pragma omp parallel for schedule(dynamic, 256) if (n > kOmpMinParticles)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     if (!P.active[i]) continue;
     const std::size_t ui = static_cast<std::size_t>(i);
-    rz::Rates R = ring ? rz::ring_rates(P, ns, mats, *T, ui, consistent_axis, contact)
-                       : rz::area_rates<K>(P, ns, mats, ui, contact);
+    rz::Rates R = ring ? rz::ring_rates(P, ns, mats, *T, ui, consistent_axis, contact, own_pressure)
+                       : rz::area_rates<K>(P, ns, mats, ui, contact, own_pressure);
     if (repel) R.acc[0] += physics::axis_repulsion(cfg.beta_axis, P.c[i], P.x[i][0], axis_r0 * P.h[i]);
     P.dv[i] = R.acc;
     P.de[i] = R.de;
