@@ -19,6 +19,7 @@ find_package(benchmark QUIET)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(OpenTURNS REQUIRED)  # target OT: samplers and Kriging of src/blastsph/study
 find_package(nlohmann_json 3 REQUIRED)  # JSON writing and reading (io/json, analysis/json_reader)
+find_package(PNG REQUIRED)  # PNG target maps of `blastsph study match` (study/match.cpp)
 
 execute_process(COMMAND git rev-parse --short HEAD
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
@@ -45,7 +46,7 @@ target_link_libraries(blastsph_lib PUBLIC OpenMP::OpenMP_CXX tomlplusplus::tomlp
 # (whose headers are included by its *_ot.cpp files only)
 file(GLOB BLASTSPH_STUDY_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/blastsph/study/*.cpp)
 add_library(blastsph_study STATIC ${BLASTSPH_STUDY_SOURCES})
-target_link_libraries(blastsph_study PUBLIC blastsph_lib PRIVATE OT Eigen3::Eigen)
+target_link_libraries(blastsph_study PUBLIC blastsph_lib PRIVATE OT Eigen3::Eigen PNG::PNG)
 
 file(GLOB BLASTSPH_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/blastsph/*.cpp)
 add_executable(blastsph ${BLASTSPH_APP_SOURCES})

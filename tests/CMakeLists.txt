@@ -1,7 +1,7 @@
 include(GoogleTest)
 file(GLOB UNIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(unit_tests ${UNIT_SOURCES})
-target_link_libraries(unit_tests PRIVATE blastsph_study blastsph_lib GTest::gtest GTest::gtest_main)
+target_link_libraries(unit_tests PRIVATE blastsph_study blastsph_lib GTest::gtest GTest::gtest_main PNG::PNG)
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 file(GLOB VERIF_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/verification/*.cpp)

@@ -17,5 +17,6 @@ Action add_detonation_params(CLI::App& app);   // cmd_detonation_params.cpp
 Action add_cole(CLI::App& app);                // cmd_cole.cpp
 Action add_gauges(CLI::App& app);              // cmd_gauges.cpp
 Action add_study(CLI::App& app);               // cmd_study.cpp
+Action add_report(CLI::App& app);              // cmd_report.cpp
 
 }  // namespace blastsph::cli

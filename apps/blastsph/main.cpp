@@ -1,7 +1,7 @@
 // blastsph: SPH for explosions. Subcommands: run, check, version, the C-J
 // theory tools cj and detonation-params, and cole (underwater shock-wave
 // similitude, docs/theory/underwater.md), gauges and study (parametric
-// studies, docs/study.md).
+// studies, docs/study.md) and report (HTML page of a run or study folder).
 #include <iostream>
 #include <vector>
 
@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   remember(blastsph::cli::add_cole(app));
   remember(blastsph::cli::add_gauges(app));
   remember(blastsph::cli::add_study(app));
+  remember(blastsph::cli::add_report(app));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -18,6 +18,8 @@
 #include <string>
 #include <vector>
 
+#include "blastsph/study/ranks.hpp"
+
 namespace blastsph::study {
 
 namespace fs = std::filesystem;
@@ -85,16 +87,24 @@ std::string clock_text(double seconds) {
 RunnerResult run_designs(const StudySpec& spec, const Designs& designs, const StudyFolder& folder,
                          const RunnerOptions& options) {
   RunnerResult result;
-  std::vector<DesignStatus> status = refresh_tables(spec, designs, folder);
+  const int size = std::max(1, options.size);
+  auto mine = [&](std::size_t k) { return static_cast<int>(k % static_cast<std::size_t>(size)) == options.rank; };
+  // the other ranks rewrite the same tables: one at a time
+  auto refresh = [&] {
+    FolderLock lock(folder.root);
+    return refresh_tables(spec, designs, folder);
+  };
+  const std::string who = size > 1 ? fmt::format("study[rank {}/{}]", options.rank, size) : "study";
+  std::vector<DesignStatus> status = refresh();
   std::vector<std::size_t> todo;
   if (options.only) {
     if (*options.only >= designs.size())
       throw std::invalid_argument(fmt::format("--design {}: the study has designs 0 to {}", *options.only,
                                               designs.size() - 1));
-    todo.push_back(*options.only);
+    if (mine(*options.only)) todo.push_back(*options.only);
   } else {
     for (std::size_t k = 0; k < designs.size(); ++k)
-      if (status[k] == DesignStatus::pending) todo.push_back(k);
+      if (status[k] == DesignStatus::pending && mine(k)) todo.push_back(k);
   }
   auto count = [&](DesignStatus s) {
     std::size_t n = 0;
@@ -106,7 +116,7 @@ RunnerResult run_designs(const StudySpec& spec, const Designs& designs, const St
   double busy_seconds = 0.0;  // summed wall time of the runs ended in this call
   std::size_t ended = 0, next = 0;
   if (!options.quiet)
-    fmt::print("study: {} designs, {} finished, {} to run, {} at a time\n", designs.size(),
+    fmt::print("{}: {} designs, {} finished, {} to run, {} at a time\n", who, designs.size(),
                count(DesignStatus::finished), todo.size(), jobs);
   while (next < todo.size() || !running.empty()) {
     while (!result.bad_deck && next < todo.size() && running.size() < jobs) {
@@ -134,12 +144,13 @@ RunnerResult run_designs(const StudySpec& spec, const Designs& designs, const St
                  rc, folder.log(k).string(), last_line(folder.log(k)));
     }
     if (rc != 0 && rc != 3) ++result.errors;
-    status = refresh_tables(spec, designs, folder);
+    status = refresh();
+    if (size > 1) fmt::print("{}: design {} ended with exit {}\n", who, design_label(k), rc);
     if (!options.quiet) {
       const std::size_t left = (todo.size() - next) + running.size();
       const double eta = busy_seconds / static_cast<double>(ended) * static_cast<double>(left) /
                          static_cast<double>(std::min(jobs, std::max<std::size_t>(left, 1)));
-      fmt::print("study: {}/{} designs done ({} failed), {} running, ETA {}\n",
+      fmt::print("{}: {}/{} designs done ({} failed), {} running, ETA {}\n", who,
                  count(DesignStatus::finished) + count(DesignStatus::failed), designs.size(),
                  count(DesignStatus::failed), running.size(), clock_text(eta));
       std::fflush(stdout);

@@ -22,6 +22,8 @@ struct RunnerOptions {
   int jobs = 1;                            ///< designs at a time
   std::optional<std::size_t> only;         ///< --design K: that design alone (rerun even if finished)
   bool quiet = false;                      ///< no progress lines
+  int rank = 0;                            ///< under an MPI launcher (ranks.hpp): this rank runs the
+  int size = 1;                            ///< designs k with k % size == rank; tables rewritten under the folder lock
 };
 
 /// Outcome of a runner call.
@@ -34,7 +36,9 @@ struct RunnerResult {
 };
 
 /// Runs the designs that need it; prints one progress line per design that
-/// ends (`study: 5/12 designs done (0 failed), 2 running, ETA 0:00:31`).
+/// ends (`study: 5/12 designs done (0 failed), 2 running, ETA 0:00:31`;
+/// with size > 1 prefixed `study[rank R/S]:`, and a line
+/// `study[rank R/S]: design NNNN ended with exit E` before it).
 RunnerResult run_designs(const StudySpec& spec, const Designs& designs, const StudyFolder& folder,
                          const RunnerOptions& options);
 
