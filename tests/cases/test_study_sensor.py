@@ -4,8 +4,9 @@ cases/sensor-75g/orientation.toml cut to 12 designs (9 Fibonacci-cap points +
 the corners (0,0), (45,0), (45,90)) at its coarse [run] scale = 0.5:
   (a) `mpirun -np 2 --oversubscribe blastsph study` spreads the designs over
       the two ranks (rank r runs the designs k with k % 2 == r): every design
-      runs exactly once, designs.csv and responses.csv hold all 12, one rank
-      collects (cop.csv: 5 responses x 4 metamodels);
+      runs exactly once, designs.csv (with the derived Delta_det) and
+      responses.csv hold all 12, one rank collects (cop.csv: 5 responses x 4
+      metamodels);
   (b) `blastsph study match`: the map of design (45, 0) rotated by 90 degrees
       with 5 % noise, as a PNG, ranks its twin (45, 90) first; a design's map
       rotated by 5 degrees with noise ranks that design first; its own CSV map
@@ -67,8 +68,13 @@ def run_mpi(exe, chk, deck, out):
         chk.check(len(runs) == 1, f"design {d} ran {len(runs)} times: {runs}")
         chk.check(runs[0] == (d % 2, 0), f"design {d}: run by rank {runs[0][0]} with exit {runs[0][1]}")
     chk.check(p.stdout.count("CoP table") == 1, f"collected {p.stdout.count('CoP table')} times, expected once")
-    _, drows = lib.read_csv(os.path.join(out, "designs.csv"))
+    dheader, drows = lib.read_csv(os.path.join(out, "designs.csv"))
+    chk.check(dheader == ["design", "Phi", "theta", "Delta_det", "status"], f"designs.csv header {dheader}")
     chk.check(len(drows) == N and all(r[-1] == 1 for r in drows), f"designs.csv status: {[r[-1] for r in drows]}")
+    for r in drows:  # Delta_det = delta_bottom + (l/2) cos Phi + (d/2) sin Phi (docs/theory/sensor.md 1)
+        phi = np.radians(r[1])
+        want = 0.100 + 0.035 * np.cos(phi) + 0.015 * np.sin(phi)
+        chk.check(abs(r[3] - want) < 1e-9, f"design {r[0]}: Delta_det {r[3]}, expected {want}")
     header, rows = lib.read_csv(os.path.join(out, "responses.csv"))
     chk.check(header == ["design", "Phi", "theta"] + RESPONSES, f"responses.csv header {header}")
     chk.check(sorted(int(r[0]) for r in rows) == list(range(N)), f"responses.csv designs {[r[0] for r in rows]}")
@@ -106,7 +112,7 @@ def match(exe, chk, out, target, what):
     chk.check(len(rows) == N and [r[0] for r in rows] == list(range(1, N + 1)), f"match {what}: ranks {rows}")
     chk.check(all(rows[i][-1] >= rows[i + 1][-1] for i in range(N - 1)), f"match {what}: not sorted by NCC")
     with open(os.path.join(out, "match.md"), encoding="utf-8") as f:
-        chk.check(f.read().startswith("| rank | design | Phi | theta | NCC |"), f"match {what}: match.md header")
+        chk.check(f.read().startswith("| rank | design | Phi | theta | Delta_det | NCC |"), f"match {what}: match.md header")
     return rows
 
 

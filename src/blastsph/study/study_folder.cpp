@@ -10,6 +10,7 @@
 
 #include "blastsph/io/csv.hpp"
 #include "blastsph/io/json.hpp"
+#include "blastsph/scene/run_spec.hpp"
 
 namespace blastsph::study {
 
@@ -86,6 +87,48 @@ void write_csv_atomic(const fs::path& file, const std::vector<std::string>& colu
   fs::rename(tmp, file);
 }
 
+// derived.csv: columns of designs.csv that are not parameters but follow
+// from each design's deck (today Delta_det of the first cylinder_charge,
+// the height of the charge centre above the sensor plane)
+std::pair<std::vector<std::string>, std::vector<std::vector<double>>> read_derived(const StudyFolder& folder) {
+  const fs::path f = folder.root / "derived.csv";
+  std::error_code ec;
+  if (!fs::is_regular_file(f, ec)) return {};
+  std::vector<std::string> header;
+  auto rows = io::read_csv(f, &header);
+  header.erase(header.begin());  // design
+  for (auto& r : rows) r.erase(r.begin());
+  return {header, rows};
+}
+
+void write_derived(const StudySpec& spec, const Designs& designs, const StudyFolder& folder) {
+  std::vector<std::vector<double>> rows;
+  bool any = false;
+  for (std::size_t k = 0; k < designs.size(); ++k) {
+    double d = std::numeric_limits<double>::quiet_NaN();
+    try {
+      const ParsedDeck p = load_run_spec(folder.deck(k).string(), spec.scale);
+      for (const auto& s : p.spec.shapes)
+        if (s.charge) {
+          d = s.charge->delta_det;
+          any = true;
+          break;
+        }
+    } catch (const std::exception&) {
+      // a deck blastsph run will refuse, with its message, when the design runs
+    }
+    rows.push_back({static_cast<double>(k), d});
+    if (k == 0 && !any) break;  // the base deck has no cylinder_charge
+  }
+  const fs::path f = folder.root / "derived.csv";
+  std::error_code ec;
+  if (!any) {
+    fs::remove(f, ec);
+    return;
+  }
+  write_csv_atomic(f, {"design", "Delta_det"}, rows);
+}
+
 bool same_value(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max({1.0, std::abs(a), std::abs(b)}); }
 
 }  // namespace
@@ -105,9 +148,9 @@ void prepare_folder(const StudySpec& spec, const Designs& designs, const StudyFo
   if (fs::exists(table)) {
     std::vector<std::string> header;
     const auto rows = io::read_csv(table, &header);
-    auto cols = parameter_columns(spec);
-    cols.push_back("status");
-    if (header != cols)
+    const auto cols = parameter_columns(spec);
+    if (header.size() < cols.size() + 1 || !std::equal(cols.begin(), cols.end(), header.begin()) ||
+        header.back() != "status")
       throw analysis::InputError(fmt::format("{}:1: the columns differ from the study deck's parameters; "
                                              "the study deck changed: use another output folder",
                                              table.string()));
@@ -135,20 +178,25 @@ void prepare_folder(const StudySpec& spec, const Designs& designs, const StudyFo
     for (std::size_t j = 0; j < values.size(); ++j) header += fmt::format(" {} = {}", spec.spots[j].key, values[j]);
     io::write_text_atomic(folder.deck(k), header + "\n" + base.substitute(spec.spots, values));
   }
+  write_derived(spec, designs, folder);
   refresh_tables(spec, designs, folder);
 }
 
 std::vector<DesignStatus> refresh_tables(const StudySpec& spec, const Designs& designs, const StudyFolder& folder) {
   std::vector<DesignStatus> status(designs.size());
   std::vector<std::vector<double>> design_rows;
+  const auto [derived_cols, derived] = read_derived(folder);
   for (std::size_t k = 0; k < designs.size(); ++k) {
     status[k] = folder.status(k);
     std::vector<double> row{static_cast<double>(k)};
     row.insert(row.end(), designs[k].begin(), designs[k].end());
+    for (std::size_t c = 0; c < derived_cols.size(); ++c)
+      row.push_back(k < derived.size() ? derived[k][c] : std::numeric_limits<double>::quiet_NaN());
     row.push_back(status[k] == DesignStatus::finished ? 1.0 : status[k] == DesignStatus::failed ? -1.0 : 0.0);
     design_rows.push_back(std::move(row));
   }
   auto cols = parameter_columns(spec);
+  cols.insert(cols.end(), derived_cols.begin(), derived_cols.end());
   cols.push_back("status");
   write_csv_atomic(folder.root / "designs.csv", cols, design_rows);
 
