@@ -8,9 +8,9 @@ the corners (0,0), (45,0), (45,90)) at its coarse [run] scale = 0.5:
       responses.csv hold all 12, one rank collects (cop.csv: 5 responses x 4
       metamodels);
   (b) `blastsph study match`: the map of design (45, 0) rotated by 90 degrees
-      with 5 % noise, as a PNG, ranks its twin (45, 90) first; a design's map
-      rotated by 5 degrees with noise ranks that design first; its own CSV map
-      gives NCC 1;
+      with 5 % noise, as a PNG, ranks its twin (45, 90) first; the map of the
+      Fibonacci design (40.9, 55.6) rotated by 5 degrees with noise ranks that
+      design first; its own CSV map gives NCC 1;
   (c) `blastsph report` of the study folder and of one design folder:
       headless Chromium's DOM holds the design, CoP and match tables and every
       PNG as a data URI (nothing fetched from the network), and its
@@ -124,8 +124,8 @@ def check_match(exe, chk, out, ids, tmp):
     rows = match(exe, chk, out, target, "rot90 of (45,0)")
     chk.check(int(rows[0][1]) == twin, f"rot90 of design {corner} (45,0): best {rows[0][1]}, expected {twin} (45,90)")
 
-    # a Fibonacci design well off the pole, rotated by 5 degrees
-    fib = [(k, phi, th) for (phi, th), k in ids.items() if k < 9 and phi > 20.0]
+    # a Fibonacci design well off the pole and away from the corners, rotated by 5 degrees
+    fib = [(k, phi, th) for (phi, th), k in ids.items() if k < 9 and phi > 25.0 and 30.0 < th < 70.0]
     k = max(fib, key=lambda t: t[1])[0]
     pic = read_map(os.path.join(out, "designs", f"{k:04d}", "sensor_maxp.csv"))
     img = Image.fromarray((pic / pic.max()).astype(np.float32), "F").rotate(5.0, resample=Image.BILINEAR)
@@ -188,6 +188,10 @@ def check_report(exe, chk, folder, tables, n_png, tmp, tag):
                                                               f"{d.stderr[-800:]!r}")
         dom = Dom()
         dom.feed(d.stdout)
+        if "design-table" in tables:  # every response is a column of the design table
+            heads = re.findall(r"<th>([^<]*)</th>", d.stdout)
+            for r in RESPONSES + ["Delta_det", "status"]:
+                chk.check(r in heads, f"report {tag}: the design table lacks the column {r}")
         for tid, rows in tables.items():
             got = dom.tables.get(tid)
             chk.check(got == rows if rows is not None else (got or 0) > 10, f"report {tag}: table {tid} has {got} rows "

@@ -222,15 +222,18 @@ std::string study_report(const fs::path& dir, const ReportOptions& o) {
   Table dt = designs;
   if (fs::is_regular_file(dir / "responses.csv")) {
     const Table resp = read_table(dir / "responses.csv");
-    const std::size_t np = static_cast<std::size_t>(status_col) - 1;  // parameters between design and status
+    // the response columns: those of responses.csv that designs.csv lacks
+    std::vector<std::size_t> extra;
+    for (std::size_t c = 1; c < resp.header.size(); ++c)
+      if (std::find(designs.header.begin(), designs.header.end(), resp.header[c]) == designs.header.end())
+        extra.push_back(c);
     std::map<std::string, const std::vector<std::string>*> by_design;
     for (const auto& r : resp.rows)
       if (!r.empty()) by_design[r[0]] = &r;
-    for (std::size_t c = 1 + np; c < resp.header.size(); ++c) dt.header.push_back(resp.header[c]);
+    for (std::size_t c : extra) dt.header.push_back(resp.header[c]);
     for (auto& r : dt.rows) {
       const auto it = by_design.find(r.empty() ? std::string() : r[0]);
-      for (std::size_t c = 1 + np; c < resp.header.size(); ++c)
-        r.push_back(it != by_design.end() && c < it->second->size() ? (*it->second)[c] : "");
+      for (std::size_t c : extra) r.push_back(it != by_design.end() && c < it->second->size() ? (*it->second)[c] : "");
     }
   }
   body += "<h2 id=\"designs\">Designs</h2>\n" + html_table(dt, "design-table");
