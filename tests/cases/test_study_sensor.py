@@ -171,8 +171,11 @@ CHROMIUM = ["chromium", "--headless", "--no-sandbox", "--disable-gpu", "--disabl
 
 
 def chromium(args, profile):
-    return subprocess.run(CHROMIUM + [f"--user-data-dir={profile}"] + args, capture_output=True, text=True,
-                          timeout=180)
+    try:
+        return subprocess.run(CHROMIUM + [f"--user-data-dir={profile}"] + args, capture_output=True, text=True,
+                              timeout=180)
+    except FileNotFoundError:  # a failure, not a skip: scripts/setup installs the Debian package chromium
+        return subprocess.CompletedProcess(CHROMIUM, 127, "", "chromium is not installed (run scripts/setup)")
 
 
 def check_report(exe, chk, folder, tables, n_png, tmp, tag):
