@@ -3,7 +3,9 @@
 // and their picture; a plain call runs the designs that are not finished,
 // `--jobs` at a time, then collects; --design K runs one design; --collect
 // fits the metamodels to what has finished and writes the CoP table and the
-// surfaces.
+// surfaces. Under mpirun the ranks share the designs (docs/study.md 6.1).
+// `blastsph study match STUDY_DIR TARGET` ranks the designs by their sensor
+// max-pressure maps (docs/study.md 7).
 #include <fmt/format.h>
 
 #include <cstdio>
@@ -89,7 +91,7 @@ int run_study(const StudyArgs& a) {
     const study::StudySpec spec = study::read_study_deck(a.deck);
     const study::Designs designs = study::plan_designs(spec);
     const study::StudyFolder folder{a.out_dir.empty() ? fs::path(default_output_dir(a.deck)) : fs::path(a.out_dir)};
-    // under mpirun (docs/study.md 6) every rank prepares the folder, one at a
+    // under mpirun (docs/study.md 6.1) every rank prepares the folder, one at a
     // time; rank 0 alone draws the plan, plans and collects
     const study::Ranks ranks = study::launcher_ranks();
     if (ranks.size > 1) {
