@@ -23,7 +23,8 @@ using namespace blastsph;
 // sides, the wall z = 0 below it. The wall is 3 L wide so that it also
 // mirrors the symmetry ghosts (the edge images a closed column needs); with
 // 3 x 3 cells the middle cell is the column's footprint.
-std::string column_deck(double dx, int n_side, double height, double vz, double t_end, const std::string& top) {
+std::string column_deck(double dx, int n_side, double height, double vz, double t_end, const std::string& top,
+                        const std::string& wall_extra = "") {
   const double L = n_side * dx;
   return fmt::format(R"(units = "SI"
 geometry = "3d"
@@ -64,6 +65,7 @@ normal = [0, 0, 1]
 size = [{W}, {W}]
 nx = 3
 ny = 3
+{wall_extra}
 [numerics]
 t_end = {t_end}
 [output]
@@ -71,7 +73,8 @@ vtu = false
 )",
                      fmt::arg("lo", -L), fmt::arg("hi", 2 * L), fmt::arg("dom_top", 2 * height), fmt::arg("L", L),
                      fmt::arg("H", height), fmt::arg("dx", dx), fmt::arg("vz", vz), fmt::arg("top", top),
-                     fmt::arg("c", 0.5 * L), fmt::arg("W", 3 * L), fmt::arg("t_end", t_end));
+                     fmt::arg("c", 0.5 * L), fmt::arg("W", 3 * L), fmt::arg("t_end", t_end),
+                     fmt::arg("wall_extra", wall_extra));
 }
 
 }  // namespace
@@ -180,6 +183,74 @@ TEST(SensorWall, PlanarShockReflectsWithExactPressure) {
   RecordProperty("wall_pressure_over_exact", fmt::format("{:.4f}", p_mean / p_star));
   std::cout << fmt::format("reflected pressure: SPH wall mean {:.5f}, exact p* {:.5f}, ratio {:.4f}\n", p_mean,
                            p_star, p_mean / p_star);
+}
+
+// The second wall model, fixed boundary particles with the fluid's pressure
+// extrapolated onto them (docs/theory/sensor.md 2.2; Adami, Hu & Adams 2012):
+// the same two checks as the mirror wall, same tolerances.
+TEST(SensorWallBoundaryParticles, GasAtRestStaysAtRest) {
+  const double dx = 0.01;
+  const int n = 8;
+  const double L = n * dx;
+  ParsedDeck pd = parse_run_spec(
+      column_deck(dx, n, L, 0.0, 1.0,
+                  "[[symmetry_planes]]\naxis = \"z\"\nposition = " + fmt::format("{}", L) + "\nside = \"below\"",
+                  "model = \"boundary_particles\""),
+      "rest_bp.toml");
+  ASSERT_EQ(pd.spec.numerics.wall_model, WallModel::boundary_particles);
+  Simulation<Geom3D> sim(pd.spec);
+  sim.solver->initialise();
+  SensorRecorder<3> sensor(pd.spec);
+  sensor.record(0.0, sim.particles, *sim.solver->wall_accelerations());
+  const double push0 = -sensor.force()[2] / (L * L);
+  // 40 steps (about 1.5 sound crossings of h): with the extrapolated wall
+  // pressure the first layer is pushed by the pressure it has, so the gas is
+  // in equilibrium up to the kernel sums of a half-space lattice: max |v|
+  // below 1 % of c (the mirror wall: 1e-6 c, being an exact image)
+  for (int s = 0; s < 40; ++s) ASSERT_TRUE(sim.solver->step()) << sim.solver->failure().reason;
+  double vmax = 0.0;
+  for (std::size_t i = 0; i < sim.particles.size(); ++i) vmax = std::max(vmax, norm(sim.particles.v[i]));
+  sensor.record(sim.solver->time(), sim.particles, *sim.solver->wall_accelerations());
+  const double push = -sensor.force()[2] / (L * L);
+  std::cout << fmt::format("boundary particles at rest: -R_z / (p A) = {:.5f} at t = 0, {:.5f} after 40 steps; "
+                           "max |v| = {:.2e} (c = 1.18); energy error {:.2e}\n",
+                           push0, push, vmax, sim.solver->energy_error());
+  EXPECT_NEAR(push0, 1.0, 0.03);
+  EXPECT_NEAR(push, 1.0, 0.03);
+  EXPECT_LT(vmax, 0.01 * std::sqrt(1.4));
+  EXPECT_NEAR(sensor.force()[0], 0.0, 1e-9 * L * L);
+  EXPECT_NEAR(sensor.force()[1], 0.0, 1e-9 * L * L);
+}
+
+TEST(SensorWallBoundaryParticles, PlanarShockReflectsWithExactPressure) {
+  const double dx = 0.005;
+  const int n = 4;
+  const double L = n * dx, H = 0.6, t_end = 0.12;
+  ParsedDeck pd = parse_run_spec(column_deck(dx, n, H, -1.0, t_end, "", "model = \"boundary_particles\""),
+                                 "shock_bp.toml");
+  Simulation<Geom3D> sim(pd.spec);
+  sim.solver->initialise();
+  SensorRecorder<3> sensor(pd.spec);
+  const theory::ExactRiemann exact({1.0, 1.0, 1.0, 1.4}, {1.0, -1.0, 1.0, 1.4}, 0.0);
+  const double p_star = exact.p_star();
+  double sum = 0.0, tsum = 0.0, t_prev = 0.0, p_prev = 0.0;
+  while (!sim.solver->finished()) {
+    ASSERT_TRUE(sim.solver->step()) << sim.solver->failure().reason;
+    const double t = sim.solver->time();
+    sensor.record(t, sim.particles, *sim.solver->wall_accelerations());
+    const double p = -sensor.force()[2] / (L * L);
+    if (t_prev >= 0.5 * t_end) {
+      sum += 0.5 * (p + p_prev) * (t - t_prev);
+      tsum += t - t_prev;
+    }
+    t_prev = t;
+    p_prev = p;
+  }
+  const double p_mean = sum / tsum;
+  std::cout << fmt::format("boundary particles, reflected pressure: SPH wall mean {:.5f}, exact p* {:.5f}, ratio "
+                           "{:.4f}; energy error {:.2e}; reflected at the wall {}\n",
+                           p_mean, p_star, p_mean / p_star, sim.solver->energy_error(), sim.solver->wall_reflected());
+  EXPECT_NEAR(p_mean / p_star, 1.0, 0.05) << "wall pressure " << p_mean << " exact " << p_star;
 }
 
 TEST(SensorWall, BadNormalNamesTheKey) {

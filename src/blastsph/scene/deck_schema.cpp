@@ -257,6 +257,21 @@ void parse_wall(const io::DeckTable& root, RunSpec& spec) {
     pl.hi[k] = w.center[static_cast<std::size_t>(k)] + 0.5 * w.size[m];
   }
   pl.band = w.thickness;
+  // the wall model (docs/theory/sensor.md 2): mirror ghosts or fixed boundary particles
+  const std::string model = t->get_choice("model", {"mirror", "boundary_particles"}, "mirror");
+  spec.numerics.wall_model = model == "mirror" ? WallModel::mirror : WallModel::boundary_particles;
+  // a length: follows --scale like the shapes' spacing (default: their largest)
+  spec.numerics.wall_spacing =
+      t->has("spacing") ? t->get_double("spacing", io::Range::positive()) / spec.scale : spacing;
+  if (t->has("spacing")) t->set_resolved("spacing", spec.numerics.wall_spacing);
+  if (spec.numerics.wall_model == WallModel::boundary_particles) {
+    for (const Material& m : spec.materials)
+      if (m.strength)
+        throw t->error("model", "\"boundary_particles\" takes fluids only (material '" + m.name +
+                                    "' has strength); use \"mirror\"");
+    if (w.size[0] / spec.numerics.wall_spacing * w.size[1] / spec.numerics.wall_spacing > 1e8)
+      throw t->error("spacing", "more than 1e8 boundary-particle sites on the wall; make it larger");
+  }
   spec.numerics.walls.push_back(pl);
   spec.wall = w;
 }

@@ -35,6 +35,10 @@ enum class InterfaceModel { contact, standard };
 /// of p_i/rho_i^2 (own pressure, Monaghan 1992 eq. 2.23 form); both conserve
 /// the total energy with the momentum equation.
 enum class EnergyEquation { symmetric, own_pressure };
+/// Rigid wall ([wall], docs/theory/sensor.md 2): mirror ghosts (Libersky et
+/// al. 1993) or fixed boundary particles with extrapolated pressure (Adami,
+/// Hu & Adams 2012).
+enum class WallModel { mirror, boundary_particles };
 
 struct NumericsConfig {
   kernel::KernelType kernel = kernel::KernelType::cubic_spline;
@@ -68,6 +72,8 @@ struct NumericsConfig {
   /// planes; the solver keeps the acceleration the wall ghosts give each real
   /// particle (SolverInterface::wall_accelerations). Empty: no wall.
   std::vector<SymmetryPlane> walls;
+  WallModel wall_model = WallModel::mirror;
+  double wall_spacing = 0.0;  ///< lattice spacing of the boundary particles [m]
 };
 
 }  // namespace blastsph

@@ -14,6 +14,7 @@
 #include "blastsph/solver/stage_eos.hpp"
 #include "blastsph/solver/stage_rates.hpp"
 #include "blastsph/solver/stage_rates_rz.hpp"
+#include "blastsph/solver/wall_particles.hpp"
 
 namespace blastsph {
 
@@ -104,6 +105,15 @@ void Solver<G, K>::add_ghosts() {
     ghost_src_ = append_mirror_ghosts(P_, planes, kernel::kappa, solid_ ? &ghost_flip_ : nullptr);
     return;
   }
+  if (!cfg_.walls.empty() && cfg_.wall_model == WallModel::boundary_particles) {
+    // fixed boundary particles behind the wall (docs/theory/sensor.md 2.2), after the mirror ghosts
+    ghost_src_ = append_mirror_ghosts(P_, cfg_.symmetry_planes, kernel::kappa, solid_ ? &ghost_flip_ : nullptr);
+    wall_begin_ = P_.size();
+    if constexpr (D == 3)
+      for (const SymmetryPlane& w : cfg_.walls) append_wall_particles(P_, n_real_, w, cfg_.wall_spacing, kernel::kappa);
+    wall_end_ = P_.size();
+    return;
+  }
   if (!cfg_.walls.empty()) {  // the walls last, so their ghosts are one block (docs/theory/sensor.md 2)
     std::vector<SymmetryPlane> planes = cfg_.symmetry_planes;
     planes.insert(planes.end(), cfg_.walls.begin(), cfg_.walls.end());
@@ -137,13 +147,16 @@ void Solver<G, K>::evaluate_rates(double t) {
   clamp_h();
   add_ghosts();
   timed(1, [&] { ns_.build(P_.x, P_.h, P_.active, kernel::kappa); });
+  extrapolate_wall(false);
   if (cfg_.density == DensityModel::summation)
     timed(2, [&] {
       if constexpr (G::axisymmetric) stage_summation_density_rz<K>(P_, ns_, cfg_);
       else stage_summation_density<K>(P_, ns_);
       for (std::size_t g = 0; g < ghost_src_.size(); ++g) P_.rho[n_real_ + g] = P_.rho[ghost_src_[g]];
+      extrapolate_wall(false);
     });
   timed(3, [&] { eos(t); });
+  extrapolate_wall(true);
   timed(4, [&] {
     if constexpr (G::axisymmetric) stage_rates_rz<K>(P_, ns_, mats_, cfg_, n_real_);
     else if (cfg_.walls.empty()) stage_rates<G, K>(P_, ns_, mats_, cfg_, n_real_);
@@ -154,6 +167,13 @@ void Solver<G, K>::evaluate_rates(double t) {
     if (solid_) stage_solid_rates<G, K>(P_, ns_, mats_, n_real_, ghost_flip_, solid_scratch_);
   });
   drop_ghosts();
+}
+
+template <class G, class K>
+void Solver<G, K>::extrapolate_wall(bool thermo) {
+  if (cfg_.walls.empty() || cfg_.wall_model != WallModel::boundary_particles) return;
+  const double volume = std::pow(cfg_.wall_spacing, D);  // docs/theory/sensor.md 2.2
+  extrapolate_wall_state<D, K>(P_, ns_, n_real_, wall_begin_, wall_end_, volume, thermo);
 }
 
 template <class G, class K>

@@ -101,6 +101,8 @@ class Solver final : public SolverInterface<G::dim> {
   // rigid wall (cfg_.walls): its ghosts start at wall_begin_; wall_acc_ is the
   // acceleration they give each real particle (docs/theory/sensor.md 2)
   std::size_t wall_begin_ = std::numeric_limits<std::size_t>::max();
+  std::size_t wall_end_ = 0;  // boundary-particle walls: P[wall_begin_, wall_end_)
+  void extrapolate_wall(bool thermo);
   std::vector<std::size_t> plane_begin_;
   std::vector<V> wall_acc_;
   // solids (docs/theory/solids.md): only used when a material has strength

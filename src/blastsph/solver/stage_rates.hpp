@@ -38,6 +38,9 @@ void stage_rates(Particles<G::dim>& P, const NeighbourSearch<G::dim>& ns,
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(n_real);
   const bool contact = cfg.interface == InterfaceModel::contact;
   const bool own_pressure = cfg.energy_equation == EnergyEquation::own_pressure;
+  // fixed boundary particles do no work and take none: the whole pair work
+  // goes to the fluid particle (docs/theory/sensor.md 2.2)
+  const bool wall_full_work = cfg.wall_model == WallModel::boundary_particles;
 #pragma omp parallel for schedule(dynamic, 256) if (n > kOmpMinParticles)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     if (!P.active[i]) continue;
@@ -82,7 +85,8 @@ void stage_rates(Particles<G::dim>& P, const NeighbourSearch<G::dim>& ns,
       const Vec<D> aij = (P.m[j] * f) * gradw;
       acc -= aij;
       if (j >= wall_begin) acc_wall -= aij;
-      de += physics::energy_pair(P.m[j], physics::energy_pressure_factor(own_pressure, pri, prj) + visc.pi, vg);
+      if (wall_full_work && j >= wall_begin) de += physics::energy_pair(P.m[j], 2.0 * f, vg);
+      else de += physics::energy_pair(P.m[j], physics::energy_pressure_factor(own_pressure, pri, prj) + visc.pi, vg);
       cont += physics::continuity_pair(P.m[j], rhoj, vg);
     }
     P.dv[i] = acc;
