@@ -39,6 +39,12 @@ set_source_files_properties(${CMAKE_SOURCE_DIR}/src/blastsph/driver/run_driver.c
   ${CMAKE_SOURCE_DIR}/apps/blastsph/cmd_version.cpp
   PROPERTIES COMPILE_DEFINITIONS "BLASTSPH_GIT_HASH=\"${BLASTSPH_GIT_HASH}\"")
 target_link_libraries(blastsph_lib PUBLIC OpenMP::OpenMP_CXX tomlplusplus::tomlplusplus fmt::fmt nlohmann_json::nlohmann_json)
+# HDF5 checkpoints (docs/checkpoint.md): only io/checkpoint.cpp sees the C API headers
+enable_language(C)  # FindHDF5 probes its C component with the C compiler
+find_package(HDF5 REQUIRED COMPONENTS C)
+set_source_files_properties(${CMAKE_SOURCE_DIR}/src/blastsph/io/checkpoint.cpp
+  PROPERTIES INCLUDE_DIRECTORIES "${HDF5_C_INCLUDE_DIRS};${HDF5_INCLUDE_DIRS}")
+target_link_libraries(blastsph_lib PRIVATE ${HDF5_C_LIBRARIES})
 
 # parametric studies (src/blastsph/study, docs/study.md): samplers, design
 # runner, metamodels; its own library so that only it sees Eigen and OpenTURNS

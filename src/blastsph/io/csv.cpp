@@ -61,6 +61,26 @@ CsvWriter::CsvWriter(const std::filesystem::path& file, std::vector<std::string>
   flush();
 }
 
+CsvWriter::CsvWriter(const std::filesystem::path& file, std::vector<std::string> columns,
+                     std::uintmax_t resume_bytes, std::size_t rows)
+    : file_(file), columns_(std::move(columns)), rows_(rows) {
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(file_, ec);
+  if (ec) throw std::runtime_error("cannot resume " + file_.string() + ": " + ec.message());
+  if (size < resume_bytes)
+    throw std::runtime_error(fmt::format("cannot resume {}: it has {} bytes, the checkpoint expects at least {}",
+                                         file_.string(), size, resume_bytes));
+  std::filesystem::resize_file(file_, resume_bytes, ec);
+  if (ec) throw std::runtime_error("cannot truncate " + file_.string() + ": " + ec.message());
+  out_.open(file_, std::ios::out | std::ios::app);
+  if (!out_) throw std::runtime_error("cannot open for appending: " + file_.string());
+}
+
+std::uintmax_t CsvWriter::flushed_bytes() {
+  flush();
+  return std::filesystem::file_size(file_);
+}
+
 CsvWriter::~CsvWriter() {
   if (out_.is_open()) out_.flush();
 }

@@ -20,6 +20,13 @@ public:
   /// comma, quote or line break; std::runtime_error (with the path) if the
   /// file cannot be opened.
   CsvWriter(const std::filesystem::path& file, std::vector<std::string> columns);
+  /// Resumes a file an earlier CsvWriter wrote (restart from a checkpoint,
+  /// docs/checkpoint.md): cuts it back to its first `resume_bytes` bytes (what
+  /// it held at the checkpoint, header included), appends from there and
+  /// counts `rows` rows already written. Throws std::runtime_error if the file
+  /// is missing or shorter than `resume_bytes`.
+  CsvWriter(const std::filesystem::path& file, std::vector<std::string> columns, std::uintmax_t resume_bytes,
+            std::size_t rows);
   CsvWriter(const CsvWriter&) = delete;
   CsvWriter& operator=(const CsvWriter&) = delete;
   CsvWriter(CsvWriter&&) = default;
@@ -33,6 +40,9 @@ public:
   /// Pushes buffered rows to the file (call after each output interval so a
   /// running case can be watched). Throws std::runtime_error on failure.
   void flush();
+  /// Flushes and returns the length of the file in bytes (what a checkpoint
+  /// stores to resume it).
+  std::uintmax_t flushed_bytes();
 
   /// The column names, in order.
   [[nodiscard]] const std::vector<std::string>& columns() const { return columns_; }

@@ -393,6 +393,44 @@ bool Solver<G, K>::step() {
   return true;
 }
 
+template <class G, class K>
+SolverState<G::dim> Solver<G, K>::state() const {
+  SolverState<D> s;
+  s.t = t_;
+  s.dt_next = dt_next_;
+  s.steps = steps_;
+  s.deactivated = deactivated_;
+  s.reflected = reflected_;
+  s.wall_reflected = wall_reflected_;
+  s.axis_crossings = axis_crossings_;
+  s.removed_energy = removed_energy_;
+  s.initial = initial_;
+  s.x0 = x0_; s.v0 = v0_; s.rho0 = rho0_; s.e0 = e0_; s.h0 = h0_;
+  s.s0 = s0_;
+  s.wall_acc = wall_acc_;
+  s.times = times_;
+  return s;
+}
+
+template <class G, class K>
+void Solver<G, K>::restore(const SolverState<D>& s) {
+  t_ = s.t;
+  dt_next_ = s.dt_next;
+  steps_ = s.steps;
+  deactivated_ = static_cast<std::size_t>(s.deactivated);
+  reflected_ = static_cast<std::size_t>(s.reflected);
+  wall_reflected_ = static_cast<std::size_t>(s.wall_reflected);
+  axis_crossings_ = static_cast<std::size_t>(s.axis_crossings);
+  removed_energy_ = s.removed_energy;
+  initial_ = s.initial;
+  x0_ = s.x0; v0_ = s.v0; rho0_ = s.rho0; e0_ = s.e0; h0_ = s.h0;
+  s0_ = s.s0;
+  wall_acc_ = s.wall_acc;
+  times_ = s.times;
+  n_real_ = P_.size();
+  failure_ = {};
+}
+
 template <class G>
 std::unique_ptr<SolverInterface<G::dim>> make_solver(Particles<G::dim>& particles,
                                                      std::vector<Material> materials,

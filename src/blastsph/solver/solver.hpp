@@ -62,6 +62,8 @@ class Solver final : public SolverInterface<G::dim> {
   const std::vector<V>* wall_accelerations() const override {
     return cfg_.walls.empty() ? nullptr : &wall_acc_;
   }
+  SolverState<D> state() const override;
+  void restore(const SolverState<D>& s) override;
 
  private:
   void evaluate_rates(double t);  // ghosts, neighbours, density, EOS, rates at time t

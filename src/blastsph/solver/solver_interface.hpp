@@ -12,6 +12,7 @@
 #include "blastsph/materials/material.hpp"
 #include "blastsph/solver/config.hpp"
 #include "blastsph/solver/diagnostics.hpp"
+#include "blastsph/solver/solver_state.hpp"
 #include "blastsph/solver/stage_times.hpp"
 
 namespace blastsph {
@@ -47,6 +48,11 @@ class SolverInterface {
   /// in the last rate evaluation (the state at time()); null without a wall
   /// (docs/theory/sensor.md 2).
   virtual const std::vector<Vec<D>>* wall_accelerations() const { return nullptr; }
+  /// The state a checkpoint holds besides the particles (docs/checkpoint.md).
+  virtual SolverState<D> state() const = 0;
+  /// Continue from `s` (after the particles were restored) instead of
+  /// initialise(): the next step() is the one the saved run would have taken.
+  virtual void restore(const SolverState<D>& s) = 0;
 };
 
 /// Build the solver for geometry G ("1d", "2d", "3d", "rz") with the deck's kernel.
