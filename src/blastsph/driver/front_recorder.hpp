@@ -35,6 +35,11 @@
 /// the particle's initial outward normal, so products blown back across the
 /// detonation plane get negative distances instead of folding onto the
 /// charge; for a point or line the current distance and direction.
+///
+/// save() / resume(): the checkpoint of the running state (arrivals found so
+/// far, the last outward velocities, the lengths of the two CSVs;
+/// docs/checkpoint.md). The stations' constants come again from the initial
+/// state.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -47,6 +52,7 @@
 
 #include "blastsph/core/parallel.hpp"
 #include "blastsph/core/particles.hpp"
+#include "blastsph/io/checkpoint.hpp"
 #include "blastsph/io/csv.hpp"
 #include "blastsph/io/json.hpp"
 #include "blastsph/scene/run_spec.hpp"
@@ -170,11 +176,42 @@ class FrontRecorder {
   /// goes to the same folder at close().
   void open(const std::filesystem::path& file) {
     dir_ = file.parent_path();
-    csv_ = std::make_unique<io::CsvWriter>(
-        file, std::vector<std::string>{"time", "front_position", "peak_pressure", "peak_density", "burned_fraction"});
-    profiles_ = std::make_unique<io::CsvWriter>(
-        dir_ / "front_profiles.csv", std::vector<std::string>{"time", "distance", "pressure", "density", "velocity",
-                                                              "burn_fraction", "count", "h"});
+    csv_ = std::make_unique<io::CsvWriter>(file, front_columns());
+    profiles_ = std::make_unique<io::CsvWriter>(dir_ / "front_profiles.csv", profile_columns());
+  }
+
+  /// Into a checkpoint (docs/checkpoint.md).
+  void save(io::CheckpointData& c) {
+    std::vector<double> u, arr;
+    u.reserve(st_.size());
+    arr.reserve(st_.size());
+    for (const Station& s : st_) u.push_back(s.u_prev), arr.push_back(s.arrival);
+    c.put("front/u_prev", std::move(u));
+    c.put("front/arrival", std::move(arr));
+    c.put("front/t_prev", t_prev_);
+    c.put_int("front/rows", rows_);
+    c.put_int("front/csv_bytes", static_cast<std::int64_t>(csv_->flushed_bytes()));
+    c.put_int("front/csv_rows", static_cast<std::int64_t>(csv_->rows()));
+    c.put_int("front/profiles_bytes", static_cast<std::int64_t>(profiles_->flushed_bytes()));
+    c.put_int("front/profiles_rows", static_cast<std::int64_t>(profiles_->rows()));
+  }
+
+  /// Restart: the state save() stored; `file` (front.csv) and
+  /// front_profiles.csv cut back to their lengths then and appended to.
+  /// Throws io::CheckpointError.
+  void resume(const std::filesystem::path& file, const io::CheckpointData& c) {
+    const std::vector<double>& u = c.doubles("front/u_prev");
+    const std::vector<double>& arr = c.doubles("front/arrival");
+    if (u.size() != st_.size() || arr.size() != st_.size())
+      throw io::CheckpointError("checkpoint: front/u_prev does not match the explosive particles");
+    for (std::size_t k = 0; k < st_.size(); ++k) st_[k].u_prev = u[k], st_[k].arrival = arr[k];
+    t_prev_ = c.scalar("front/t_prev");
+    rows_ = static_cast<long>(c.integer("front/rows"));
+    dir_ = file.parent_path();
+    auto n = [&](const char* key) { return static_cast<std::uintmax_t>(c.integer(key)); };
+    csv_ = std::make_unique<io::CsvWriter>(file, front_columns(), n("front/csv_bytes"), n("front/csv_rows"));
+    profiles_ = std::make_unique<io::CsvWriter>(dir_ / "front_profiles.csv", profile_columns(),
+                                                n("front/profiles_bytes"), n("front/profiles_rows"));
   }
 
   /// Every step: the front.csv row and the arrival detection.
@@ -299,6 +336,13 @@ class FrontRecorder {
       s.u_prev = u;
     }
     t_prev_ = t;
+  }
+
+  static std::vector<std::string> front_columns() {
+    return {"time", "front_position", "peak_pressure", "peak_density", "burned_fraction"};
+  }
+  static std::vector<std::string> profile_columns() {
+    return {"time", "distance", "pressure", "density", "velocity", "burn_fraction", "count", "h"};
   }
 
   const RunSpec& spec_;

@@ -8,7 +8,8 @@
 /// p_ambient. Writes gauges.csv (time, one column per gauge) every step, and
 /// at the end gauge_summary.csv (peak pressure and its time, arrival time,
 /// positive-phase impulse I = integral of max(p - p_ambient, 0) dt) and
-/// gauges.png.
+/// gauges.png. save() / resume(): the checkpoint of this state
+/// (docs/checkpoint.md).
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -18,6 +19,7 @@
 
 #include "blastsph/core/kernel.hpp"
 #include "blastsph/core/particles.hpp"
+#include "blastsph/io/checkpoint.hpp"
 #include "blastsph/io/csv.hpp"
 #include "blastsph/io/plot.hpp"
 #include "blastsph/physics/rz_area.hpp"
@@ -39,9 +41,52 @@ class GaugeRecorder {
 
   void open(const std::filesystem::path& dir) {
     dir_ = dir;
-    std::vector<std::string> cols = {"time"};
-    for (const GaugeSpec& g : spec_.gauges) cols.push_back(g.name);
-    csv_ = std::make_unique<io::CsvWriter>(dir / "gauges.csv", cols);
+    csv_ = std::make_unique<io::CsvWriter>(dir / "gauges.csv", columns());
+  }
+
+  /// Into a checkpoint: the samples so far, peaks, impulses, the last sample
+  /// and the length of gauges.csv (flushed).
+  void save(io::CheckpointData& c) {
+    const std::size_t G = spec_.gauges.size();
+    c.put("gauges/peak", peak_);
+    c.put("gauges/peak_time", t_peak_);
+    c.put("gauges/impulse", impulse_);
+    c.put("gauges/last", last_);
+    std::vector<double> h;
+    h.reserve(history_.size() * (G + 1));
+    for (const auto& row : history_) h.insert(h.end(), row.begin(), row.end());
+    c.put("gauges/history", std::move(h), {history_.size(), G + 1});
+    c.put("gauges/t_last", t_last_);
+    c.put_int("gauges/have_last", have_last_ ? 1 : 0);
+    c.put_int("gauges/rows", rows_);
+    c.put_int("gauges/csv_bytes", static_cast<std::int64_t>(csv_->flushed_bytes()));
+  }
+
+  /// Restart: the state save() stored, and gauges.csv in `dir` cut back to
+  /// its length then and appended to. Throws io::CheckpointError.
+  void resume(const std::filesystem::path& dir, const io::CheckpointData& c) {
+    const std::size_t G = spec_.gauges.size();
+    auto sized = [&](const char* key) {
+      const std::vector<double>& v = c.doubles(std::string("gauges/") + key);
+      if (v.size() != G) throw io::CheckpointError(std::string("checkpoint: gauges/") + key + " does not match the gauges");
+      return v;
+    };
+    peak_ = sized("peak");
+    t_peak_ = sized("peak_time");
+    impulse_ = sized("impulse");
+    last_ = sized("last");
+    const std::vector<double>& h = c.doubles("gauges/history");
+    if (h.size() % (G + 1) != 0) throw io::CheckpointError("checkpoint: gauges/history does not match the gauges");
+    history_.clear();
+    for (std::size_t k = 0; k < h.size(); k += G + 1)
+      history_.emplace_back(h.begin() + static_cast<std::ptrdiff_t>(k), h.begin() + static_cast<std::ptrdiff_t>(k + G + 1));
+    t_last_ = c.scalar("gauges/t_last");
+    have_last_ = c.integer("gauges/have_last") != 0;
+    rows_ = static_cast<long>(c.integer("gauges/rows"));
+    dir_ = dir;
+    csv_ = std::make_unique<io::CsvWriter>(dir / "gauges.csv", columns(),
+                                           static_cast<std::uintmax_t>(c.integer("gauges/csv_bytes")),
+                                           history_.size());
   }
 
   void record(double t, const Particles<D>& P) {
@@ -117,6 +162,12 @@ class GaugeRecorder {
   }
 
  private:
+  std::vector<std::string> columns() const {
+    std::vector<std::string> cols = {"time"};
+    for (const GaugeSpec& g : spec_.gauges) cols.push_back(g.name);
+    return cols;
+  }
+
   const RunSpec& spec_;
   bool rz_;
   std::filesystem::path dir_;

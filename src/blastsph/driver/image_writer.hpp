@@ -74,6 +74,9 @@ class ImageWriter {
   bool enabled() const { return !due_.empty(); }
   /// Earliest picture time not drawn yet (+inf when none is left).
   double next_time() const { return next_ < due_.size() ? due_[next_].t : std::numeric_limits<double>::infinity(); }
+  /// Checkpoint (docs/checkpoint.md): how many pictures are drawn.
+  std::size_t drawn() const { return next_; }
+  void set_drawn(std::size_t n) { next_ = std::min(n, due_.size()); }
 
   /// Draws every picture whose time is at or before t (the first step at or
   /// after it: the driver stops the time step on each picture time); `say`

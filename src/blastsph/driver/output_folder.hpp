@@ -36,6 +36,12 @@ class OutputFolder {
     }
     fs::create_directories(dir);
   }
+  /// An existing run's folder, kept as it is (restart from its checkpoint,
+  /// docs/checkpoint.md).
+  struct Existing {};
+  OutputFolder(const std::filesystem::path& dir, Existing) : dir_(dir) {
+    if (!std::filesystem::is_directory(dir)) throw OutputFolderError("'" + dir.string() + "' is not a folder");
+  }
   const std::filesystem::path& path() const { return dir_; }
   void write_summary(const io::JsonObject& s) const { io::write_text_atomic(dir_ / "summary.json", s.dump(2) + "\n"); }
 

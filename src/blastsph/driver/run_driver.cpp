@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iostream>
 #include <set>
+#include <sstream>
 
 #include "blastsph/driver/front_recorder.hpp"
 #include "blastsph/driver/gauge_recorder.hpp"
@@ -18,8 +19,11 @@
 #include "blastsph/solver/solid_fields.hpp"
 #include "blastsph/driver/image_writer.hpp"
 #include "blastsph/driver/output_folder.hpp"
+#include "blastsph/driver/restart.hpp"
 #include "blastsph/driver/simulation.hpp"
+#include "blastsph/driver/state_checkpoint.hpp"
 #include "blastsph/driver/stop_signal.hpp"
+#include "blastsph/io/checkpoint.hpp"
 #include "blastsph/io/csv.hpp"
 #include "blastsph/io/deck_reader.hpp"
 #include "blastsph/io/json.hpp"
@@ -79,19 +83,39 @@ std::vector<double> energy_row(const SolverInterface<D>& s, bool solid) {
   return r;
 }
 
+/// The pvd entries of a checkpoint (docs/checkpoint.md).
+std::vector<io::PvdWriter::Entry> pvd_entries(const io::CheckpointData& c) {
+  const std::vector<double>& t = c.doubles("run/pvd_times");
+  const std::string& files = c.text("run/pvd_files");
+  std::vector<io::PvdWriter::Entry> e;
+  for (std::size_t a = 0, b = 0; a < files.size(); a = b + 1) {
+    b = files.find('\n', a);
+    if (b == std::string::npos) b = files.size();
+    e.push_back({e.size() < t.size() ? t[e.size()] : 0.0, files.substr(a, b - a)});
+  }
+  if (e.size() != t.size()) throw io::CheckpointError("checkpoint: run/pvd_times does not match run/pvd_files");
+  return e;
+}
+
+/// `deck_text`: the deck as read (stored in the checkpoint, re-parsed by a
+/// restart); `restart`: continue the run of that folder from its checkpoint.
 template <class G>
-int drive(ParsedDeck& parsed, const RunOptions& opt) {
+int drive(ParsedDeck& parsed, const RunOptions& opt, const std::string& deck_text, const RestartInput* restart) {
   constexpr int D = G::dim;
   RunSpec& spec = parsed.spec;
   Simulation<G> sim(spec);  // may throw DeckError: nothing is written yet
   check_output_fields(spec, sim.particles, parsed.deck.root());
   check_image_fields(spec, sim.particles);
-  const fs::path out = opt.out_dir.empty() ? fs::path(default_output_dir(opt.deck)) : fs::path(opt.out_dir);
-  OutputFolder folder(out, opt.force);  // throws OutputFolderError (exit 2)
-  parsed.deck.write_resolved((out / "deck.resolved.toml").string(),
-                             fmt::format("# blastsph {} (git {}), scale = {}\n", BLASTSPH_VERSION,
-                                         BLASTSPH_GIT_HASH, opt.scale));
-  std::ofstream log(out / "log.txt");
+  const io::CheckpointData* ck = restart ? &restart->data : nullptr;
+  const fs::path out = restart ? restart->dir
+                               : (opt.out_dir.empty() ? fs::path(default_output_dir(opt.deck)) : fs::path(opt.out_dir));
+  // throws OutputFolderError (exit 2)
+  const OutputFolder folder = restart ? OutputFolder(out, OutputFolder::Existing{}) : OutputFolder(out, opt.force);
+  if (!restart)
+    parsed.deck.write_resolved((out / "deck.resolved.toml").string(),
+                               fmt::format("# blastsph {} (git {}), scale = {}\n", BLASTSPH_VERSION,
+                                           BLASTSPH_GIT_HASH, opt.scale));
+  std::ofstream log(out / "log.txt", restart ? std::ios::app : std::ios::out);
   auto say = [&](const std::string& line) {
     log << line << '\n';
     log.flush();
@@ -106,33 +130,55 @@ int drive(ParsedDeck& parsed, const RunOptions& opt) {
 
   auto& solver = *sim.solver;
   const auto wall0 = Clock::now();
+  // a restart also starts from the initial state (the material summary and
+  // the front's stations come from it), then takes the checkpoint's
   solver.initialise();
   summary.set("materials", material_summary(spec, sim.particles));
   folder.write_summary(summary);
   FrontRecorder<D> front(spec, sim.particles);
+  if (ck) {
+    load_particles(*ck, sim.particles);
+    solver.restore(load_solver_state<D>(*ck));
+    say(fmt::format("restart from {} at t = {:.6e} s step {} dt = {:.3e} s", kCheckpointFile, solver.time(),
+                    solver.steps(), solver.dt()));
+    summary.set("restarted_at_step", solver.steps()).set("restarted_at_time", solver.time());
+  }
   if (front.enabled()) {
     summary.set("explosive", front.explosive_json());
     folder.write_summary(summary);
-    front.open(out / "front.csv");
-    front.record(solver.time(), sim.particles);
+    if (ck) front.resume(out / "front.csv", *ck);
+    else {
+      front.open(out / "front.csv");
+      front.record(solver.time(), sim.particles);
+    }
   }
   GaugeRecorder<D> gauges(spec);
   if (gauges.enabled()) {
-    gauges.open(out);
-    gauges.record(solver.time(), sim.particles);
+    if (ck) gauges.resume(out, *ck);
+    else {
+      gauges.open(out);
+      gauges.record(solver.time(), sim.particles);
+    }
   }
   SensorRecorder<D> sensor(spec);  // [wall] (docs/theory/sensor.md 3)
   if (sensor.enabled() && solver.wall_accelerations()) {
-    sensor.open(out);
-    sensor.record(solver.time(), sim.particles, *solver.wall_accelerations());
+    if (ck) sensor.resume(out, *ck);
+    else {
+      sensor.open(out);
+      sensor.record(solver.time(), sim.particles, *solver.wall_accelerations());
+    }
   }
   ImageWriter<D> images(spec, out);  // [[images]]: the steps also stop on their times
-  images.draw_due(solver.time(), sim.particles, say);
+  if (ck) images.set_drawn(static_cast<std::size_t>(ck->integer("run/images_drawn")));
+  else images.draw_due(solver.time(), sim.particles, say);
   fs::create_directories(out / "particles");
-  io::PvdWriter pvd(out / "particles.pvd");
+  io::PvdWriter pvd = ck ? io::PvdWriter(out / "particles.pvd", pvd_entries(*ck)) : io::PvdWriter(out / "particles.pvd");
   const bool solid = solid::any_strength(spec.materials);
-  io::CsvWriter energy(out / "energy.csv", energy_columns<D>(solid));
-  int snap = 0;
+  io::CsvWriter energy = ck ? io::CsvWriter(out / "energy.csv", energy_columns<D>(solid),
+                                            static_cast<std::uintmax_t>(ck->integer("records/energy_bytes")),
+                                            static_cast<std::size_t>(ck->integer("records/energy_rows")))
+                            : io::CsvWriter(out / "energy.csv", energy_columns<D>(solid));
+  int snap = ck ? static_cast<int>(ck->integer("run/snapshots")) : 0;
   auto write_snapshot = [&](const std::string& tag) {
     const std::string rel = fmt::format("particles/{}.vtu", tag);
     if (spec.output.vtu) {
@@ -145,10 +191,56 @@ int drive(ParsedDeck& parsed, const RunOptions& opt) {
     say(fmt::format("output {} t = {:.6e} s step {} dt = {:.3e} s energy error {:.3e}", tag, solver.time(),
                     solver.steps(), solver.dt(), solver.energy_error()));
   };
-  write_snapshot(fmt::format("{:05d}", snap++));
-  double next_output = spec.output.interval;
+  if (!ck) write_snapshot(fmt::format("{:05d}", snap++));
+  double next_output = ck ? ck->scalar("run/next_output") : spec.output.interval;
   double last_progress = 0.0;
-  double particle_steps = 0.0;
+  double particle_steps = ck ? ck->scalar("run/particle_steps") : 0.0;
+  const double wall_before = ck ? ck->scalar("run/wall_seconds") : 0.0;  // of the runs before a restart
+  auto wall_now = [&] { return wall_before + std::chrono::duration<double>(Clock::now() - wall0).count(); };
+  // checkpoints (docs/checkpoint.md): after the first step at or past each
+  // multiple of checkpoint_every, and every checkpoint_every_wall_s wall
+  // seconds; they never shorten a step, so a run's steps do not depend on them
+  const double ck_every = spec.output.checkpoint_every, ck_wall = spec.output.checkpoint_every_wall_s;
+  double next_checkpoint = ck ? ck->scalar("run/next_checkpoint") : ck_every;
+  double last_checkpoint_wall = wall_now();
+  auto checkpoint = [&](const char* why) {
+    io::CheckpointData c;
+    c.put_text("meta/format", kCheckpointFormat);
+    c.put_int("meta/version", kCheckpointVersion);
+    c.put_text("meta/blastsph", fmt::format("{} (git {})", BLASTSPH_VERSION, BLASTSPH_GIT_HASH));
+    c.put_text("deck/source", deck_text);
+    c.put_text("deck/file", spec.deck_file);
+    c.put("deck/scale", spec.scale);
+    c.put_text("deck/resolved", parsed.deck.resolved_text());
+    c.put_text("deck/geometry", spec.geometry);
+    c.put_int("run/step", solver.steps());
+    c.put("run/time", solver.time());
+    c.put("run/dt", solver.dt());
+    c.put_int("run/snapshots", snap);
+    c.put("run/next_output", next_output);
+    c.put("run/next_checkpoint", next_checkpoint);
+    c.put("run/particle_steps", particle_steps);
+    c.put("run/wall_seconds", wall_now());
+    c.put_int("run/images_drawn", static_cast<std::int64_t>(images.drawn()));
+    std::vector<double> pvd_t;
+    std::string pvd_f;
+    for (const auto& e : pvd.entries()) {
+      pvd_t.push_back(e.time);
+      pvd_f += (pvd_f.empty() ? "" : "\n") + e.file;
+    }
+    c.put("run/pvd_times", std::move(pvd_t));
+    c.put_text("run/pvd_files", pvd_f);
+    c.put_int("records/energy_bytes", static_cast<std::int64_t>(energy.flushed_bytes()));
+    c.put_int("records/energy_rows", static_cast<std::int64_t>(energy.rows()));
+    save_particles(sim.particles, c);
+    save_solver_state(solver.state(), c);
+    if (front.enabled()) front.save(c);
+    if (gauges.enabled()) gauges.save(c);
+    if (sensor.enabled() && solver.wall_accelerations()) sensor.save(c);
+    io::write_checkpoint(out / kCheckpointFile, c);
+    last_checkpoint_wall = wall_now();
+    say(fmt::format("checkpoint ({}) t = {:.6e} s step {}", why, solver.time(), solver.steps()));
+  };
   bool ok = true;
   const StopSignal stop;  // SIGINT / SIGTERM: finish the step, write, exit 128 + signal
   const double t_end = spec.numerics.t_end;
@@ -172,7 +264,15 @@ int drive(ParsedDeck& parsed, const RunOptions& opt) {
       write_snapshot(fmt::format("{:05d}", snap++));
       while (next_output <= solver.time() * (1.0 + 1e-12)) next_output += spec.output.interval;
     }
-    const double wall = std::chrono::duration<double>(Clock::now() - wall0).count();
+    if (!solver.finished()) {
+      if (ck_every > 0.0 && solver.time() >= next_checkpoint * (1.0 - 1e-12)) {
+        while (next_checkpoint <= solver.time() * (1.0 + 1e-12)) next_checkpoint += ck_every;
+        checkpoint("checkpoint_every");
+      } else if (ck_wall > 0.0 && wall_now() - last_checkpoint_wall >= ck_wall) {
+        checkpoint("checkpoint_every_wall_s");
+      }
+    }
+    const double wall = wall_now();
     if (!opt.quiet && wall - last_progress >= spec.output.progress_interval) {
       last_progress = wall;
       const double eta = wall / solver.time() * (t_end - solver.time());
@@ -182,7 +282,17 @@ int drive(ParsedDeck& parsed, const RunOptions& opt) {
                                lim.criterion, lim.id, lim.material);
     }
   }
-  const double wall = std::chrono::duration<double>(Clock::now() - wall0).count();
+  const bool interrupted = ok && stop.pending() && !solver.finished();
+  std::string checkpoint_error;
+  if (interrupted) {  // before the records are closed: a restart continues from here
+    try {
+      checkpoint(StopSignal::name(stop.pending()));
+    } catch (const std::exception& e) {
+      checkpoint_error = e.what();
+      say("warning: no checkpoint written: " + checkpoint_error);
+    }
+  }
+  const double wall = wall_now();
   summary.set("steps", solver.steps()).set("time", solver.time()).set("wall_seconds", wall);
   summary.set("particle_steps_per_second", wall > 0 ? particle_steps / wall : 0.0);
   summary.set("energy_error", solver.energy_error()).set("deactivated", static_cast<std::int64_t>(solver.deactivated()));
@@ -220,7 +330,7 @@ int drive(ParsedDeck& parsed, const RunOptions& opt) {
     io::plot_csv(out / "energy.csv", out / "energy_error.png", "time", {"relative_error"},
                  "relative energy error", "t [s]", "(E - E0)/|E0|");
   }
-  if (ok && stop.pending() && !solver.finished()) {
+  if (interrupted) {
     const int sig = stop.pending();
     const std::string reason = fmt::format("{} received at t = {:.6e} s, step {}", StopSignal::name(sig),
                                            solver.time(), solver.steps());
@@ -230,6 +340,10 @@ int drive(ParsedDeck& parsed, const RunOptions& opt) {
     folder.write_summary(summary);
     std::cerr << "blastsph: run interrupted: " << reason << "; state written to "
               << (out / "particles" / "interrupted.vtu").string() << '\n';
+    if (checkpoint_error.empty())
+      std::cerr << "blastsph: checkpoint written; continue with: blastsph run --restart " << out.string() << '\n';
+    else
+      std::cerr << "blastsph: warning: no checkpoint written: " << checkpoint_error << '\n';
     return 128 + sig;
   }
   if (!ok) {
@@ -339,11 +453,40 @@ std::string default_output_dir(const std::string& deck) {
   return (fs::path("runs") / name).string();
 }
 
+namespace {
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (!in) throw std::runtime_error("cannot read " + path);
+  return std::move(ss).str();
+}
+
+/// `blastsph run --restart DIR` (docs/checkpoint.md): the deck stored in the
+/// checkpoint, parsed at its scale, continued from the checkpoint.
+int restart_run(const RunOptions& opt) {
+  const RestartInput r = read_restart(opt.restart);
+  const io::CheckpointData& c = r.data;
+  const std::string& text = c.text("deck/source");
+  ParsedDeck parsed = parse_run_spec(text, c.text("deck/file"), c.scalar("deck/scale"));
+  if (parsed.spec.geometry != c.text("deck/geometry"))
+    throw io::CheckpointError("the deck stored in the checkpoint gives another geometry");
+  return with_geometry(parsed, [&]<class G>(ParsedDeck& p) { return drive<G>(p, opt, text, &r); });
+}
+
+}  // namespace
+
 int run_deck(const RunOptions& opt) {
   if (opt.threads > 0) omp_set_num_threads(opt.threads);
   try {
+    if (!opt.restart.empty()) return restart_run(opt);
     ParsedDeck parsed = load_run_spec(opt.deck, opt.scale);
-    return with_geometry(parsed, [&]<class G>(ParsedDeck& p) { return drive<G>(p, opt); });
+    const std::string text = read_text(opt.deck);
+    return with_geometry(parsed, [&]<class G>(ParsedDeck& p) { return drive<G>(p, opt, text, nullptr); });
+  } catch (const io::CheckpointError& e) {
+    std::cerr << "blastsph: error: cannot restart " << opt.restart << ": " << e.what() << '\n';
+    return 2;
   } catch (const io::DeckError& e) {
     std::cerr << "blastsph: error: " << e.what() << '\n';
     return 2;

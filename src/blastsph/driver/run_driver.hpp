@@ -4,7 +4,8 @@
 /// Exit codes: 0 finished, 2 bad input (nothing written), 3 the run went
 /// unstable (last good state written, summary.json status "failed"),
 /// 130 / 143 interrupted by SIGINT / SIGTERM (state and records written,
-/// status "interrupted", driver/stop_signal.hpp), 1 any other error.
+/// status "interrupted", a checkpoint written: docs/checkpoint.md,
+/// driver/stop_signal.hpp), 1 any other error.
 #include <optional>
 #include <string>
 
@@ -17,6 +18,10 @@ struct RunOptions {
   double scale = 1.0;
   bool force = false;    ///< overwrite an existing output folder
   bool quiet = false;    ///< no progress lines
+  /// Run folder to continue from its checkpoint (docs/checkpoint.md); the
+  /// deck, scale and output folder then come from the checkpoint. Exit 2 if
+  /// the folder has no readable checkpoint.
+  std::string restart;
 };
 
 int run_deck(const RunOptions& opt);

@@ -14,7 +14,8 @@
 /// Every step: sensor.csv (time, R, |R|, M, |M|, max_k P_k); running maxima
 /// per cell and the impulse per cell (trapezoidal in time). At the end:
 /// sensor_maxp.csv, sensor_impulse.csv, the map sensor_maxp.png and a
-/// "sensor" object for summary.json.
+/// "sensor" object for summary.json. save() / resume(): the checkpoint of
+/// this state (docs/checkpoint.md).
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -24,6 +25,7 @@
 #include <vector>
 
 #include "blastsph/core/particles.hpp"
+#include "blastsph/io/checkpoint.hpp"
 #include "blastsph/io/csv.hpp"
 #include "blastsph/io/json.hpp"
 #include "blastsph/io/plot.hpp"
@@ -62,9 +64,62 @@ class SensorRecorder {
 
   void open(const std::filesystem::path& dir) {
     dir_ = dir;
-    csv_ = std::make_unique<io::CsvWriter>(
-        dir / "sensor.csv", std::vector<std::string>{"time", "R_x", "R_y", "R_z", "R_total", "M_x", "M_y", "M_z",
-                                                     "M_total", "P_max"});
+    csv_ = std::make_unique<io::CsvWriter>(dir / "sensor.csv", columns());
+  }
+
+  /// Into a checkpoint: the cell pressures, running maxima and impulses, the
+  /// last sample and the length of sensor.csv (flushed).
+  void save(io::CheckpointData& c) {
+    c.put("sensor/p", p_);
+    c.put("sensor/p_last", p_last_);
+    c.put("sensor/impulse", impulse_);
+    std::vector<double> mv, mt;
+    for (const RunningMax& m : p_max_) mv.push_back(m.value), mt.push_back(m.time);
+    c.put("sensor/p_max", std::move(mv));
+    c.put("sensor/p_max_time", std::move(mt));
+    std::vector<double> maxima;
+    for (const RunningMax* m : running_maxima()) maxima.push_back(m->value), maxima.push_back(m->time);
+    c.put("sensor/maxima", std::move(maxima));
+    std::vector<double> fm;
+    for (int k = 0; k < D; ++k) fm.push_back(force_[k]);
+    for (int k = 0; k < D; ++k) fm.push_back(moment_[k]);
+    c.put("sensor/force_moment", std::move(fm));
+    c.put("sensor/scalars", std::vector<double>{impulse_total_, Rn_last_, t_last_});
+    c.put_int("sensor/have_last", have_last_ ? 1 : 0);
+    c.put_int("sensor/rows", rows_);
+    c.put_int("sensor/csv_bytes", csv_ ? static_cast<std::int64_t>(csv_->flushed_bytes()) : -1);
+  }
+
+  /// Restart: the state save() stored, and sensor.csv in `dir` cut back to
+  /// its length then and appended to. Throws io::CheckpointError.
+  void resume(const std::filesystem::path& dir, const io::CheckpointData& c) {
+    const std::size_t cells = p_.size();
+    auto sized = [&](const std::string& key, std::size_t n) {
+      const std::vector<double>& v = c.doubles(key);
+      if (v.size() != n) throw io::CheckpointError("checkpoint: " + key + " does not match the sensor");
+      return v;
+    };
+    p_ = sized("sensor/p", cells);
+    p_last_ = sized("sensor/p_last", cells);
+    impulse_ = sized("sensor/impulse", cells);
+    const auto mv = sized("sensor/p_max", cells), mt = sized("sensor/p_max_time", cells);
+    for (std::size_t k = 0; k < cells; ++k) p_max_[k] = {mv[k], mt[k]};
+    const auto rm = running_maxima();
+    const auto maxima = sized("sensor/maxima", 2 * rm.size());
+    for (std::size_t k = 0; k < rm.size(); ++k) *rm[k] = {maxima[2 * k], maxima[2 * k + 1]};
+    const auto fm = sized("sensor/force_moment", 2 * D);
+    for (int k = 0; k < D; ++k) force_[k] = fm[static_cast<std::size_t>(k)], moment_[k] = fm[static_cast<std::size_t>(D + k)];
+    const auto sc = sized("sensor/scalars", 3);
+    impulse_total_ = sc[0];
+    Rn_last_ = sc[1];
+    t_last_ = sc[2];
+    have_last_ = c.integer("sensor/have_last") != 0;
+    rows_ = static_cast<long>(c.integer("sensor/rows"));
+    dir_ = dir;
+    const std::int64_t bytes = c.integer("sensor/csv_bytes");
+    if (bytes >= 0)
+      csv_ = std::make_unique<io::CsvWriter>(dir / "sensor.csv", columns(), static_cast<std::uintmax_t>(bytes),
+                                             static_cast<std::size_t>(rows_));
   }
 
   /// One sample at time t: `acc` is the wall acceleration of every real
@@ -188,6 +243,13 @@ class SensorRecorder {
         value(k, f);
         f << '\n';
       }
+  }
+
+  static std::vector<std::string> columns() {
+    return {"time", "R_x", "R_y", "R_z", "R_total", "M_x", "M_y", "M_z", "M_total", "P_max"};
+  }
+  std::vector<RunningMax*> running_maxima() {
+    return {&max_R_, &max_M_[0], &max_M_[1], &max_M_[2], &max_M_total_, &max_P_};
   }
 
   bool enabled_ = false;

@@ -15,6 +15,11 @@ namespace blastsph::io {
 
 PvdWriter::PvdWriter(std::filesystem::path pvd_file) : file_(std::move(pvd_file)) { rewrite(); }
 
+PvdWriter::PvdWriter(std::filesystem::path pvd_file, std::vector<Entry> entries)
+    : file_(std::move(pvd_file)), entries_(std::move(entries)) {
+  rewrite();
+}
+
 void PvdWriter::add(double time, const std::string& relative_vtu_path) {
   if (relative_vtu_path.empty()) {
     throw std::invalid_argument("pvd: empty dataset path for " + file_.string());

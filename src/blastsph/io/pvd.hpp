@@ -22,6 +22,9 @@ public:
   /// Starts a new, empty collection and writes it to `pvd_file` at once
   /// (an existing file is replaced). Throws std::runtime_error on I/O failure.
   explicit PvdWriter(std::filesystem::path pvd_file);
+  /// Resumes a collection with the snapshots `entries` (restart from a
+  /// checkpoint, docs/checkpoint.md) and rewrites the file at once.
+  PvdWriter(std::filesystem::path pvd_file, std::vector<Entry> entries);
 
   /// Appends a snapshot and rewrites the file. `relative_vtu_path` is relative
   /// to the folder of the .pvd file (e.g. "particles/particles_000012.vtu").

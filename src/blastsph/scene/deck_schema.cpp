@@ -390,6 +390,12 @@ ParsedDeck parse_checked(io::Deck deck, double scale) {
   spec.output.vtu = out.get_bool_or("vtu", true);
   spec.output.plots = out.get_bool_or("plots", true);
   spec.output.progress_interval = out.get_double_or("progress_interval", 2.0, io::Range::positive());
+  // checkpoints (docs/checkpoint.md): read only when given, so that decks
+  // without them resolve as before
+  if (out.has("checkpoint_every"))
+    spec.output.checkpoint_every = out.get_double("checkpoint_every", io::Range::positive());
+  if (out.has("checkpoint_every_wall_s"))
+    spec.output.checkpoint_every_wall_s = out.get_double("checkpoint_every_wall_s", io::Range::positive());
   deck.check_all();
   return {std::move(spec), std::move(deck)};
 }

@@ -109,6 +109,8 @@ struct OutputSpec {
   bool vtu = true;
   bool plots = true;                  ///< PNG plots of the records at the end (docs/deck.md 8)
   double progress_interval = 2.0;     ///< wall seconds between progress lines
+  double checkpoint_every = 0.0;       ///< simulated seconds between checkpoints; 0: none (docs/checkpoint.md)
+  double checkpoint_every_wall_s = 0.0;  ///< wall seconds between checkpoints; 0: none
 };
 
 struct RunSpec {
