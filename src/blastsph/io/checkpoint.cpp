@@ -104,9 +104,14 @@ void write_item(hid_t f, const std::string& key, const CheckpointData::Item& it,
   }
   const bool f64 = it.kind == CheckpointData::Kind::f64;
   const std::size_t n = f64 ? it.f.size() : it.i.size();
-  std::vector<hsize_t> dims(it.shape.begin(), it.shape.end());
-  if (dims.empty()) dims.push_back(n);
-  Handle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose);
+  hsize_t dims[H5S_MAX_RANK];
+  const std::size_t rank = it.shape.empty() ? 1 : it.shape.size();
+  if (rank > H5S_MAX_RANK) fail(file, "bad shape of " + key);
+  dims[0] = n;
+  hsize_t count = 1;
+  for (std::size_t k = 0; k < it.shape.size(); ++k) dims[k] = it.shape[k], count *= it.shape[k];
+  if (!it.shape.empty() && count != n) fail(file, "the shape of " + key + " does not match its length");
+  Handle space(H5Screate_simple(static_cast<int>(rank), dims, nullptr), H5Sclose);
   if (space < 0) fail(file, "bad shape of " + key);
   const hid_t mem = f64 ? H5T_NATIVE_DOUBLE : H5T_NATIVE_INT64;
   const hid_t disk = f64 ? H5T_IEEE_F64LE : H5T_STD_I64LE;

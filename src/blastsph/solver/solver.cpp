@@ -394,7 +394,7 @@ bool Solver<G, K>::step() {
 }
 
 template <class G, class K>
-SolverState<G::dim> Solver<G, K>::state() const {
+auto Solver<G, K>::state() const -> SolverState<D> {
   SolverState<D> s;
   s.t = t_;
   s.dt_next = dt_next_;
