@@ -69,6 +69,7 @@ t_end = 14.0e-6
 
 [output]
 interval = 2.0e-6
+plots = false
 checkpoint_every = 8.5e-6
 """
 
@@ -113,6 +114,7 @@ t_end = 0.2
 
 [output]
 interval = 0.05
+plots = false
 """
 
 RECORDS = ["energy.csv", "gauges.csv", "gauge_summary.csv", "front.csv", "front_profiles.csv", "arrivals.csv",
@@ -163,22 +165,21 @@ def periodic(exe, chk, tmp, name, numerics):
 def sigterm(exe, chk, tmp):
     deck = lib.write(os.path.join(tmp, "sod.toml"), SOD)
     ref = os.path.join(tmp, "sod_ref")
-    t0 = time.time()
     p = lib.run(exe, ["run", deck, "-o", ref, "-q", "--threads", "1"], cwd=tmp)
     if not chk.check(p.returncode == 0, f"sigterm: reference run: {lib.describe(p)}"):
         return
-    wall = time.time() - t0
+    wall = lib.read_json(os.path.join(ref, "summary.json"))["wall_seconds"]  # of the step loop
     out = os.path.join(tmp, "sod_stopped")
     proc = subprocess.Popen([exe, "run", deck, "-o", out, "-q", "--threads", "1"], cwd=tmp,
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     log = os.path.join(out, "log.txt")
-    while proc.poll() is None:  # in the step loop once the first snapshot is logged
+    while proc.poll() is None:  # a quarter of the way once the second snapshot is logged
         if os.path.isfile(log):
             with open(log, encoding="utf-8") as f:
-                if "output 00000" in f.read():
+                if "output 00001" in f.read():
                     break
-        time.sleep(0.01)
-    time.sleep(0.3 * wall)
+        time.sleep(0.005)
+    time.sleep(0.1 * wall)
     proc.send_signal(signal.SIGTERM)
     _, err = proc.communicate(timeout=120)
     if proc.returncode == 0:
