@@ -2,7 +2,8 @@
 /// \file stop_signal.hpp
 /// SIGINT and SIGTERM during a run (docs/deck.md 8, "Interrupted runs"): the
 /// handler only records the signal; the run loop finishes the step it is in,
-/// writes the state and the records it has, marks summary.json
+/// writes a checkpoint (docs/checkpoint.md), the state and the records it
+/// has, marks summary.json
 /// `interrupted` and exits with 128 + the signal number (130, 143), the
 /// shell's convention. A second signal while the first is being handled is
 /// taken as the same request. The handlers are installed for the lifetime of
