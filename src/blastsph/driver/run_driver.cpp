@@ -83,20 +83,6 @@ std::vector<double> energy_row(const SolverInterface<D>& s, bool solid) {
   return r;
 }
 
-/// The pvd entries of a checkpoint (docs/checkpoint.md).
-std::vector<io::PvdWriter::Entry> pvd_entries(const io::CheckpointData& c) {
-  const std::vector<double>& t = c.doubles("run/pvd_times");
-  const std::string& files = c.text("run/pvd_files");
-  std::vector<io::PvdWriter::Entry> e;
-  for (std::size_t a = 0, b = 0; a < files.size(); a = b + 1) {
-    b = files.find('\n', a);
-    if (b == std::string::npos) b = files.size();
-    e.push_back({e.size() < t.size() ? t[e.size()] : 0.0, files.substr(a, b - a)});
-  }
-  if (e.size() != t.size()) throw io::CheckpointError("checkpoint: run/pvd_times does not match run/pvd_files");
-  return e;
-}
-
 /// `deck_text`: the deck as read (stored in the checkpoint, re-parsed by a
 /// restart); `restart`: continue the run of that folder from its checkpoint.
 template <class G>
@@ -107,6 +93,11 @@ int drive(ParsedDeck& parsed, const RunOptions& opt, const std::string& deck_tex
   check_output_fields(spec, sim.particles, parsed.deck.root());
   check_image_fields(spec, sim.particles);
   const io::CheckpointData* ck = restart ? &restart->data : nullptr;
+  if (ck) {  // refuse a checkpoint whose particles or solver state do not read before the folder is touched
+    Particles<D> probe;
+    load_particles(*ck, probe);
+    (void)load_solver_state<D>(*ck);
+  }
   const fs::path out = restart ? restart->dir
                                : (opt.out_dir.empty() ? fs::path(default_output_dir(opt.deck)) : fs::path(opt.out_dir));
   // throws OutputFolderError (exit 2)
@@ -172,7 +163,8 @@ int drive(ParsedDeck& parsed, const RunOptions& opt, const std::string& deck_tex
   if (ck) images.set_drawn(static_cast<std::size_t>(ck->integer("run/images_drawn")));
   else images.draw_due(solver.time(), sim.particles, say);
   fs::create_directories(out / "particles");
-  io::PvdWriter pvd = ck ? io::PvdWriter(out / "particles.pvd", pvd_entries(*ck)) : io::PvdWriter(out / "particles.pvd");
+  io::PvdWriter pvd = ck ? io::PvdWriter(out / "particles.pvd", load_pvd_entries(*ck))
+                         : io::PvdWriter(out / "particles.pvd");
   const bool solid = solid::any_strength(spec.materials);
   io::CsvWriter energy = ck ? io::CsvWriter(out / "energy.csv", energy_columns<D>(solid),
                                             static_cast<std::uintmax_t>(ck->integer("records/energy_bytes")),
@@ -203,16 +195,10 @@ int drive(ParsedDeck& parsed, const RunOptions& opt, const std::string& deck_tex
   const double ck_every = spec.output.checkpoint_every, ck_wall = spec.output.checkpoint_every_wall_s;
   double next_checkpoint = ck ? ck->scalar("run/next_checkpoint") : ck_every;
   double last_checkpoint_wall = wall_now();
-  auto checkpoint = [&](const char* why) {
+  // returns "" or why it failed (the previous checkpoint is then kept)
+  auto checkpoint = [&](const char* why) -> std::string {
     io::CheckpointData c;
-    c.put_text("meta/format", kCheckpointFormat);
-    c.put_int("meta/version", kCheckpointVersion);
-    c.put_text("meta/blastsph", fmt::format("{} (git {})", BLASTSPH_VERSION, BLASTSPH_GIT_HASH));
-    c.put_text("deck/source", deck_text);
-    c.put_text("deck/file", spec.deck_file);
-    c.put("deck/scale", spec.scale);
-    c.put_text("deck/resolved", parsed.deck.resolved_text());
-    c.put_text("deck/geometry", spec.geometry);
+    save_header(c, fmt::format("{} (git {})", BLASTSPH_VERSION, BLASTSPH_GIT_HASH), deck_text, parsed);
     c.put_int("run/step", solver.steps());
     c.put("run/time", solver.time());
     c.put("run/dt", solver.dt());
@@ -222,14 +208,7 @@ int drive(ParsedDeck& parsed, const RunOptions& opt, const std::string& deck_tex
     c.put("run/particle_steps", particle_steps);
     c.put("run/wall_seconds", wall_now());
     c.put_int("run/images_drawn", static_cast<std::int64_t>(images.drawn()));
-    std::vector<double> pvd_t;
-    std::string pvd_f;
-    for (const auto& e : pvd.entries()) {
-      pvd_t.push_back(e.time);
-      pvd_f += (pvd_f.empty() ? "" : "\n") + e.file;
-    }
-    c.put("run/pvd_times", std::move(pvd_t));
-    c.put_text("run/pvd_files", pvd_f);
+    save_pvd_entries(pvd.entries(), c);
     c.put_int("records/energy_bytes", static_cast<std::int64_t>(energy.flushed_bytes()));
     c.put_int("records/energy_rows", static_cast<std::int64_t>(energy.rows()));
     save_particles(sim.particles, c);
@@ -237,9 +216,16 @@ int drive(ParsedDeck& parsed, const RunOptions& opt, const std::string& deck_tex
     if (front.enabled()) front.save(c);
     if (gauges.enabled()) gauges.save(c);
     if (sensor.enabled() && solver.wall_accelerations()) sensor.save(c);
-    io::write_checkpoint(out / kCheckpointFile, c);
     last_checkpoint_wall = wall_now();
+    try {
+      io::write_checkpoint(out / kCheckpointFile, c);
+    } catch (const io::CheckpointError& e) {
+      say(fmt::format("warning: checkpoint ({}) at step {} not written: {}", why, solver.steps(), e.what()));
+      std::cerr << "blastsph: warning: checkpoint not written: " << e.what() << '\n';
+      return e.what();
+    }
     say(fmt::format("checkpoint ({}) t = {:.6e} s step {}", why, solver.time(), solver.steps()));
+    return {};
   };
   bool ok = true;
   const StopSignal stop;  // SIGINT / SIGTERM: finish the step, write, exit 128 + signal
@@ -283,15 +269,8 @@ int drive(ParsedDeck& parsed, const RunOptions& opt, const std::string& deck_tex
     }
   }
   const bool interrupted = ok && stop.pending() && !solver.finished();
-  std::string checkpoint_error;
-  if (interrupted) {  // before the records are closed: a restart continues from here
-    try {
-      checkpoint(StopSignal::name(stop.pending()));
-    } catch (const std::exception& e) {
-      checkpoint_error = e.what();
-      say("warning: no checkpoint written: " + checkpoint_error);
-    }
-  }
+  // before the records are closed: a restart continues from here
+  const std::string checkpoint_error = interrupted ? checkpoint(StopSignal::name(stop.pending())) : "";
   const double wall = wall_now();
   summary.set("steps", solver.steps()).set("time", solver.time()).set("wall_seconds", wall);
   summary.set("particle_steps_per_second", wall > 0 ? particle_steps / wall : 0.0);
@@ -342,8 +321,6 @@ int drive(ParsedDeck& parsed, const RunOptions& opt, const std::string& deck_tex
               << (out / "particles" / "interrupted.vtu").string() << '\n';
     if (checkpoint_error.empty())
       std::cerr << "blastsph: checkpoint written; continue with: blastsph run --restart " << out.string() << '\n';
-    else
-      std::cerr << "blastsph: warning: no checkpoint written: " << checkpoint_error << '\n';
     return 128 + sig;
   }
   if (!ok) {

@@ -193,12 +193,8 @@ herr_t visit(hid_t group, const char* name, const H5L_info_t* info, void* op) {
   return 0;
 }
 
-}  // namespace
-
-void write_checkpoint(const std::filesystem::path& file, const CheckpointData& d) {
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors become exceptions, not stderr dumps
-  std::filesystem::path tmp = file;
-  tmp += ".tmp";
+/// The HDF5 file `tmp`, closed and fsynced.
+void write_file(const std::filesystem::path& tmp, const CheckpointData& d) {
   {
     Handle f(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
     if (f < 0) fail(tmp, "cannot create");
@@ -211,6 +207,21 @@ void write_checkpoint(const std::filesystem::path& file, const CheckpointData& d
     check(H5Fclose(id), tmp, "close");
   }
   fsync_path(tmp, O_RDONLY);
+}
+
+}  // namespace
+
+void write_checkpoint(const std::filesystem::path& file, const CheckpointData& d) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors become exceptions, not stderr dumps
+  std::filesystem::path tmp = file;
+  tmp += ".tmp";
+  try {
+    write_file(tmp, d);
+  } catch (const CheckpointError&) {
+    std::error_code ignored;
+    std::filesystem::remove(tmp, ignored);
+    throw;
+  }
   std::error_code ec;
   std::filesystem::rename(tmp, file, ec);
   if (ec) fail(file, "cannot rename " + tmp.string() + " over it: " + ec.message());
