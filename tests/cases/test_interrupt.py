@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """SIGTERM and SIGINT during a run (docs/deck.md 12): the run finishes its
 step, writes the state to particles/interrupted.vtu, closes its records
-(gauge_summary.csv), ends log.txt with INTERRUPTED and summary.json with
+(gauge_summary.csv), writes checkpoint.h5, ends log.txt with INTERRUPTED
+and summary.json with
 status "interrupted" and a reason naming the signal, and exits with
 128 + the signal number (143, 130). The deck is a block of gas at rest with
 a t_end far beyond what the test waits for, so the run is surely in its
@@ -100,6 +101,8 @@ def interrupt(exe, chk, tmp, sig, want_rc, name):
     with open(os.path.join(out, "log.txt"), encoding="utf-8") as f:
         chk.check("INTERRUPTED" in f.read(), f"{name}: log.txt does not record the interruption")
     chk.check(os.path.isfile(os.path.join(out, "gauge_summary.csv")), f"{name}: gauge_summary.csv not written")
+    # the restart itself is tested by test_checkpoint.py (docs/checkpoint.md)
+    chk.check(os.path.isfile(os.path.join(out, "checkpoint.h5")), f"{name}: checkpoint.h5 not written")
     try:
         v = lib.read_vtu(os.path.join(out, "particles", "interrupted.vtu"))
         chk.check(v["n_points"] == s.get("particles"), f"{name}: interrupted.vtu has {v['n_points']} points")
