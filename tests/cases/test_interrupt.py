@@ -2,8 +2,8 @@
 """SIGTERM and SIGINT during a run (docs/deck.md 12): the run finishes its
 step, writes the state to particles/interrupted.vtu, closes its records
 (gauge_summary.csv), writes checkpoint.h5, ends log.txt with INTERRUPTED
-and summary.json with
-status "interrupted" and a reason naming the signal, and exits with
+and summary.json with status "interrupted" and a reason naming the signal,
+and exits with
 128 + the signal number (143, 130). The deck is a block of gas at rest with
 a t_end far beyond what the test waits for, so the run is surely in its
 step loop when the signal arrives.
