@@ -64,10 +64,14 @@ void save_solver_state(const SolverState<D>& s, io::CheckpointData& c) {
                                                      static_cast<std::int64_t>(s.reflected),
                                                      static_cast<std::int64_t>(s.wall_reflected),
                                                      static_cast<std::int64_t>(s.axis_crossings)});
-  c.put("solver/removed_energy", s.removed_energy);
+  std::vector<double> removed = {s.removed_energy, s.removed_mass};
+  for (int k = 0; k < D; ++k) removed.push_back(s.removed_momentum[k]);
+  c.put("solver/removed", std::move(removed));
   const Conservation<D>& i = s.initial;
-  std::vector<double> init = {i.mass, i.kinetic, i.internal, i.removed, i.released, i.failed, i.failed_mass};
+  std::vector<double> init = {i.mass, i.kinetic, i.internal, i.removed, i.released, i.failed, i.failed_mass,
+                              i.removed_mass};
   for (int k = 0; k < D; ++k) init.push_back(i.momentum[k]);
+  for (int k = 0; k < D; ++k) init.push_back(i.removed_momentum[k]);
   c.put("solver/initial", std::move(init));
   c.put_int("solver/initial_failed_count", static_cast<std::int64_t>(i.failed_count));
   c.put_vecs<D>("solver/x0", s.x0);
@@ -95,13 +99,18 @@ SolverState<D> load_solver_state(const io::CheckpointData& c) {
   s.reflected = static_cast<std::uint64_t>(n[1]);
   s.wall_reflected = static_cast<std::uint64_t>(n[2]);
   s.axis_crossings = static_cast<std::uint64_t>(n[3]);
-  s.removed_energy = c.scalar("solver/removed_energy");
+  const auto& removed = c.doubles("solver/removed");
+  if (removed.size() != 2 + D) throw io::CheckpointError("checkpoint: solver/removed has the wrong length");
+  s.removed_energy = removed[0];
+  s.removed_mass = removed[1];
+  for (int k = 0; k < D; ++k) s.removed_momentum[k] = removed[static_cast<std::size_t>(2 + k)];
   const auto& init = c.doubles("solver/initial");
-  if (init.size() != 7 + D) throw io::CheckpointError("checkpoint: solver/initial has the wrong length");
+  if (init.size() != 8 + 2 * D) throw io::CheckpointError("checkpoint: solver/initial has the wrong length");
   Conservation<D>& i = s.initial;
   i.mass = init[0], i.kinetic = init[1], i.internal = init[2], i.removed = init[3], i.released = init[4];
-  i.failed = init[5], i.failed_mass = init[6];
-  for (int k = 0; k < D; ++k) i.momentum[k] = init[static_cast<std::size_t>(7 + k)];
+  i.failed = init[5], i.failed_mass = init[6], i.removed_mass = init[7];
+  for (int k = 0; k < D; ++k) i.momentum[k] = init[static_cast<std::size_t>(8 + k)];
+  for (int k = 0; k < D; ++k) i.removed_momentum[k] = init[static_cast<std::size_t>(8 + D + k)];
   i.failed_count = static_cast<std::size_t>(c.integer("solver/initial_failed_count"));
   s.x0 = c.vecs<D>("solver/x0");
   s.v0 = c.vecs<D>("solver/v0");

@@ -23,6 +23,8 @@ struct SolverState {
   std::int64_t steps = 0;
   std::uint64_t deactivated = 0, reflected = 0, wall_reflected = 0, axis_crossings = 0;
   double removed_energy = 0.0;  ///< energy carried away by deactivated particles [J]
+  double removed_mass = 0.0;    ///< their mass [kg]
+  Vec<D> removed_momentum{};    ///< their momentum when they left
   Conservation<D> initial;      ///< invariants at t = 0 (energy error reference)
   // integrator scratch (state at the start or half of the last step)
   std::vector<Vec<D>> x0, v0;
