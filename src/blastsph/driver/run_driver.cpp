@@ -312,8 +312,10 @@ int drive(ParsedDeck& parsed, const RunOptions& opt, const std::string& deck_tex
     io::JsonObject s = sensor.finish();
     const auto c = solver.conservation();
     const double dpn = sensor.normal_component(c.momentum + c.removed_momentum - momentum0);
-    s.set("fluid_normal_momentum_change", dpn);
-    s.set("impulse_balance", dpn != 0.0 ? sensor.total_impulse() / dpn - 1.0 : 0.0);
+    // particles put back at the wall took momentum from it too (not a pair force)
+    const double refl = sensor.normal_component(solver.wall_reflection_impulse());
+    s.set("fluid_normal_momentum_change", dpn).set("reflection_impulse", refl);
+    s.set("impulse_balance", dpn != 0.0 ? (sensor.total_impulse() + refl) / dpn - 1.0 : 0.0);
     summary.set("sensor", s);
     summary.set("reflected_at_wall", static_cast<std::int64_t>(solver.wall_reflected()));
   }

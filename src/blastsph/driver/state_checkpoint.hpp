@@ -66,6 +66,7 @@ void save_solver_state(const SolverState<D>& s, io::CheckpointData& c) {
                                                      static_cast<std::int64_t>(s.axis_crossings)});
   std::vector<double> removed = {s.removed_energy, s.removed_mass};
   for (int k = 0; k < D; ++k) removed.push_back(s.removed_momentum[k]);
+  for (int k = 0; k < D; ++k) removed.push_back(s.wall_reflection_impulse[k]);
   c.put("solver/removed", std::move(removed));
   const Conservation<D>& i = s.initial;
   std::vector<double> init = {i.mass, i.kinetic, i.internal, i.removed, i.released, i.failed, i.failed_mass,
@@ -100,10 +101,11 @@ SolverState<D> load_solver_state(const io::CheckpointData& c) {
   s.wall_reflected = static_cast<std::uint64_t>(n[2]);
   s.axis_crossings = static_cast<std::uint64_t>(n[3]);
   const auto& removed = c.doubles("solver/removed");
-  if (removed.size() != 2 + D) throw io::CheckpointError("checkpoint: solver/removed has the wrong length");
+  if (removed.size() != 2 + 2 * D) throw io::CheckpointError("checkpoint: solver/removed has the wrong length");
   s.removed_energy = removed[0];
   s.removed_mass = removed[1];
   for (int k = 0; k < D; ++k) s.removed_momentum[k] = removed[static_cast<std::size_t>(2 + k)];
+  for (int k = 0; k < D; ++k) s.wall_reflection_impulse[k] = removed[static_cast<std::size_t>(2 + D + k)];
   const auto& init = c.doubles("solver/initial");
   if (init.size() != 8 + 2 * D) throw io::CheckpointError("checkpoint: solver/initial has the wrong length");
   Conservation<D>& i = s.initial;

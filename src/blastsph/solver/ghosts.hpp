@@ -90,16 +90,23 @@ std::vector<uint32_t> append_mirror_ghosts(Particles<D>& P, const std::vector<Sy
 /// position and normal velocity); returns how many were reflected. The
 /// integrator's saved start-of-step velocity and position (`v_saved`,
 /// `x_saved`, may be null) are mirrored too, so the rest of the step keeps
-/// the reflection.
+/// the reflection. `impulse` (may be null) accumulates the momentum the
+/// reflections give the particles, -2 m v_n per reflection (v_n of the saved
+/// velocity when there is one: that is what the rest of the step keeps).
 template <int D>
 std::size_t reflect_crossings(Particles<D>& P, const std::vector<SymmetryPlane>& planes,
-                              std::vector<Vec<D>>* v_saved = nullptr, std::vector<Vec<D>>* x_saved = nullptr) {
+                              std::vector<Vec<D>>* v_saved = nullptr, std::vector<Vec<D>>* x_saved = nullptr,
+                              Vec<D>* impulse = nullptr) {
   std::size_t count = 0;
   for (const SymmetryPlane& pl : planes)
     for (std::size_t i = 0; i < P.size(); ++i) {
       if (!P.active[i]) continue;
       const double d = pl.side * (P.x[i][pl.axis] - pl.position);
       if (d < 0.0 && -d < pl.band && pl.covers<D>(P.x[i])) {
+        if (impulse) {
+          const bool saved = v_saved && i < v_saved->size();
+          (*impulse)[pl.axis] -= 2.0 * P.m[i] * (saved ? (*v_saved)[i][pl.axis] : P.v[i][pl.axis]);
+        }
         P.x[i][pl.axis] = 2.0 * pl.position - P.x[i][pl.axis];
         P.v[i][pl.axis] = -P.v[i][pl.axis];
         if (v_saved && i < v_saved->size()) (*v_saved)[i][pl.axis] = -(*v_saved)[i][pl.axis];

@@ -127,7 +127,8 @@ void Solver<G, K>::add_ghosts() {
 template <class G, class K>
 void Solver<G, K>::reflect_all() {
   reflected_ += reflect_crossings(P_, cfg_.symmetry_planes, &v0_, &x0_);
-  if (!cfg_.walls.empty()) wall_reflected_ += reflect_crossings(P_, cfg_.walls, &v0_, &x0_);
+  if (!cfg_.walls.empty())
+    wall_reflected_ += reflect_crossings(P_, cfg_.walls, &v0_, &x0_, &wall_reflection_impulse_);
   if constexpr (G::axisymmetric) {  // a real ring never has r < 0: put it back, count it
     static const std::vector<SymmetryPlane> axis{kAxisPlane};
     axis_crossings_ += reflect_crossings(P_, axis, &v0_, &x0_);
@@ -387,7 +388,7 @@ bool Solver<G, K>::step() {
   const std::size_t wall_refl_before = wall_reflected_;
   const std::size_t axis_before = axis_crossings_;
   const double removed_before = removed_energy_, removed_mass_before = removed_mass_;
-  const V removed_momentum_before = removed_momentum_;
+  const V removed_momentum_before = removed_momentum_, wall_reflection_before = wall_reflection_impulse_;
   if (cfg_.integrator == Integrator::leapfrog) step_leapfrog(dt);
   else step_predictor_corrector(dt);
 
@@ -426,6 +427,7 @@ bool Solver<G, K>::step() {
     removed_energy_ = removed_before;
     removed_mass_ = removed_mass_before;
     removed_momentum_ = removed_momentum_before;
+    wall_reflection_impulse_ = wall_reflection_before;
     return false;
   }
   t_ += dt;
@@ -447,6 +449,7 @@ auto Solver<G, K>::state() const -> SolverState<D> {
   s.removed_energy = removed_energy_;
   s.removed_mass = removed_mass_;
   s.removed_momentum = removed_momentum_;
+  s.wall_reflection_impulse = wall_reflection_impulse_;
   s.initial = initial_;
   s.x0 = x0_; s.v0 = v0_; s.rho0 = rho0_; s.e0 = e0_; s.h0 = h0_;
   s.s0 = s0_;
@@ -467,6 +470,7 @@ void Solver<G, K>::restore(const SolverState<D>& s) {
   removed_energy_ = s.removed_energy;
   removed_mass_ = s.removed_mass;
   removed_momentum_ = s.removed_momentum;
+  wall_reflection_impulse_ = s.wall_reflection_impulse;
   initial_ = s.initial;
   x0_ = s.x0; v0_ = s.v0; rho0_ = s.rho0; e0_ = s.e0; h0_ = s.h0;
   s0_ = s.s0;

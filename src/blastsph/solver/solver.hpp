@@ -53,6 +53,7 @@ class Solver final : public SolverInterface<G::dim> {
   std::size_t deactivated() const override { return deactivated_; }
   std::size_t reflected() const override { return reflected_; }
   std::size_t wall_reflected() const override { return wall_reflected_; }
+  V wall_reflection_impulse() const override { return wall_reflection_impulse_; }
   std::size_t axis_crossings() const override { return axis_crossings_; }
   const NeighbourSearch<D>& neighbours() const override { return ns_; }
   const StageTimes& stage_times() const override { return times_; }
@@ -115,6 +116,7 @@ class Solver final : public SolverInterface<G::dim> {
   double removed_energy_ = 0.0;
   double removed_mass_ = 0.0;
   V removed_momentum_{};
+  V wall_reflection_impulse_{};  // momentum given to particles put back at the wall
   Conservation<D> initial_;
   Failure failure_;
   StageTimes times_;

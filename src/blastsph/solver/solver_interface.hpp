@@ -37,6 +37,8 @@ class SolverInterface {
   virtual std::size_t reflected() const = 0;
   /// Real particles put back across the rigid wall (docs/theory/sensor.md 2).
   virtual std::size_t wall_reflected() const { return 0; }
+  /// Momentum the wall gave the particles it put back (docs/theory/sensor.md 3).
+  virtual Vec<D> wall_reflection_impulse() const { return Vec<D>{}; }
   /// RZ: real particles that crossed the axis (r < 0) and were put back
   /// (should stay 0); always 0 in other geometries.
   virtual std::size_t axis_crossings() const { return 0; }

@@ -25,6 +25,7 @@ struct SolverState {
   double removed_energy = 0.0;  ///< energy carried away by deactivated particles [J]
   double removed_mass = 0.0;    ///< their mass [kg]
   Vec<D> removed_momentum{};    ///< their momentum when they left
+  Vec<D> wall_reflection_impulse{};  ///< momentum given by wall reflections
   Conservation<D> initial;      ///< invariants at t = 0 (energy error reference)
   // integrator scratch (state at the start or half of the last step)
   std::vector<Vec<D>> x0, v0;

@@ -19,7 +19,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <unordered_map>
 #include <vector>
 
 #include "blastsph/core/neighbours.hpp"
@@ -27,12 +26,6 @@
 #include "blastsph/solver/ghosts.hpp"
 
 namespace blastsph {
-
-namespace wall_detail {
-inline std::int64_t site_key(long a, long b, long k) {
-  return (static_cast<std::int64_t>(a) * 1000003 + b) * 4099 + k;
-}
-}  // namespace wall_detail
 
 /// Appends the boundary particles of wall `pl` for the real particles
 /// P[0, n_real); returns how many were appended (they start at the old size).
@@ -44,13 +37,6 @@ std::size_t append_wall_particles(Particles<D>& P, std::size_t n_real, const Sym
   int t[2], m = 0;
   for (int k = 0; k < 3; ++k)
     if (k != a) t[m++] = k;
-  struct Site {
-    long u, v, k;
-    std::size_t creator;
-    double h;
-  };
-  std::vector<Site> sites;
-  std::unordered_map<std::int64_t, std::size_t> index;
   const long nu = std::max(1L, std::lround((pl.hi[t[0]] - pl.lo[t[0]]) / spacing));
   const long nv = std::max(1L, std::lround((pl.hi[t[1]] - pl.lo[t[1]]) / spacing));
   const double du = (pl.hi[t[0]] - pl.lo[t[0]]) / static_cast<double>(nu);
@@ -62,42 +48,61 @@ std::size_t append_wall_particles(Particles<D>& P, std::size_t n_real, const Sym
     x[a] = pl.position - pl.side * (static_cast<double>(k) + 0.5) * spacing;
     return x;
   };
+  // the index box of the sites each near-wall particle reaches
+  struct Reach {
+    std::size_t i;
+    long u0, u1, v0, v1, k1;
+  };
+  std::vector<Reach> near;
+  long U0 = nu, U1 = -1, V0 = nv, V1 = -1, K1 = -1;
   for (std::size_t i = 0; i < n_real; ++i) {
     if (!P.active[i]) continue;
     const double reach = kappa * P.h[i];
     const double d = pl.side * (P.x[i][a] - pl.position);
     if (d < 0.0 || d >= reach) continue;
-    const long k_max = static_cast<long>(std::floor((reach - d) / spacing + 0.5));
-    const long u0 = std::max(0L, static_cast<long>(std::floor((P.x[i][t[0]] - reach - pl.lo[t[0]]) / du)));
-    const long u1 = std::min(nu - 1, static_cast<long>(std::floor((P.x[i][t[0]] + reach - pl.lo[t[0]]) / du)));
-    const long v0 = std::max(0L, static_cast<long>(std::floor((P.x[i][t[1]] - reach - pl.lo[t[1]]) / dv)));
-    const long v1 = std::min(nv - 1, static_cast<long>(std::floor((P.x[i][t[1]] + reach - pl.lo[t[1]]) / dv)));
-    for (long k = 0; k <= k_max; ++k)
-      for (long v = v0; v <= v1; ++v)
-        for (long u = u0; u <= u1; ++u) {
-          const Vec<D> xs = site_x(u, v, k);
-          if (norm2(xs - P.x[i]) >= reach * reach) continue;
-          const auto key = wall_detail::site_key(u, v, k);
-          const auto it = index.find(key);
-          if (it == index.end()) {
-            index.emplace(key, sites.size());
-            sites.push_back({u, v, k, i, P.h[i]});
-          } else {
-            sites[it->second].h = std::max(sites[it->second].h, P.h[i]);
-          }
-        }
+    Reach r{i, std::max(0L, static_cast<long>(std::floor((P.x[i][t[0]] - reach - pl.lo[t[0]]) / du))),
+            std::min(nu - 1, static_cast<long>(std::floor((P.x[i][t[0]] + reach - pl.lo[t[0]]) / du))),
+            std::max(0L, static_cast<long>(std::floor((P.x[i][t[1]] - reach - pl.lo[t[1]]) / dv))),
+            std::min(nv - 1, static_cast<long>(std::floor((P.x[i][t[1]] + reach - pl.lo[t[1]]) / dv))),
+            static_cast<long>(std::floor((reach - d) / spacing + 0.5))};
+    if (r.u0 > r.u1 || r.v0 > r.v1) continue;
+    U0 = std::min(U0, r.u0), U1 = std::max(U1, r.u1), V0 = std::min(V0, r.v0), V1 = std::max(V1, r.v1);
+    K1 = std::max(K1, r.k1);
+    near.push_back(r);
   }
   const std::size_t n0 = P.size();
+  if (near.empty()) return 0;
+  // dense box of sites: the largest h reaching each, and the first particle that did
+  const long NU = U1 - U0 + 1, NV = V1 - V0 + 1, NK = K1 + 1;
+  std::vector<double> h_site(static_cast<std::size_t>(NU * NV * NK), 0.0);
+  std::vector<std::size_t> creator(h_site.size(), 0);
+  for (const Reach& r : near) {
+    const double reach2 = kappa * kappa * P.h[r.i] * P.h[r.i];
+    for (long k = 0; k <= r.k1; ++k)
+      for (long v = r.v0; v <= r.v1; ++v)
+        for (long u = r.u0; u <= r.u1; ++u) {
+          if (norm2(site_x(u, v, k) - P.x[r.i]) >= reach2) continue;
+          const std::size_t q = static_cast<std::size_t>((k * NV + (v - V0)) * NU + (u - U0));
+          if (h_site[q] == 0.0) creator[q] = r.i;
+          h_site[q] = std::max(h_site[q], P.h[r.i]);
+        }
+  }
+  std::vector<std::size_t> sites;
+  for (std::size_t q = 0; q < h_site.size(); ++q)
+    if (h_site[q] > 0.0) sites.push_back(q);
   P.resize(n0 + sites.size());
   P.for_each_field([&](const char*, FieldRole, auto& arr) {
-    for (std::size_t s = 0; s < sites.size(); ++s) arr[n0 + s] = arr[sites[s].creator];
+    for (std::size_t s = 0; s < sites.size(); ++s) arr[n0 + s] = arr[creator[sites[s]]];
   });
   const double volume = du * dv * spacing;
   for (std::size_t s = 0; s < sites.size(); ++s) {
-    const std::size_t w = n0 + s;
-    P.x[w] = site_x(sites[s].u, sites[s].v, sites[s].k);
+    const std::size_t w = n0 + s, q = sites[s];
+    const long u = U0 + static_cast<long>(q % static_cast<std::size_t>(NU));
+    const long v = V0 + static_cast<long>((q / static_cast<std::size_t>(NU)) % static_cast<std::size_t>(NV));
+    const long k = static_cast<long>(q / static_cast<std::size_t>(NU * NV));
+    P.x[w] = site_x(u, v, k);
     P.v[w] = Vec<D>{};
-    P.h[w] = sites[s].h;
+    P.h[w] = h_site[q];
     P.m[w] = P.rho[w] * volume;  // density of the creator until extrapolated
   }
   return sites.size();
