@@ -10,6 +10,14 @@ endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 add_compile_options(-Wall -Wextra)
 
+# AddressSanitizer + UndefinedBehaviorSanitizer (scripts/test's sanitizer stage
+# builds build-asan with -DCMAKE_BUILD_TYPE=Debug -DBLASTSPH_SANITIZE=ON)
+option(BLASTSPH_SANITIZE "build with -fsanitize=address,undefined" OFF)
+if(BLASTSPH_SANITIZE)
+  add_compile_options(-O1 -g1 -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(OpenMP REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -31,8 +39,7 @@ file(GLOB_RECURSE BLASTSPH_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src
 list(FILTER BLASTSPH_LIB_SOURCES EXCLUDE REGEX "/src/blastsph/study/")
 add_library(blastsph_lib STATIC ${BLASTSPH_LIB_SOURCES})
 target_include_directories(blastsph_lib PUBLIC ${CMAKE_SOURCE_DIR}/src)
-target_compile_definitions(blastsph_lib PUBLIC BLASTSPH_VERSION="${PROJECT_VERSION}"
-  BLASTSPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_compile_definitions(blastsph_lib PUBLIC BLASTSPH_VERSION="${PROJECT_VERSION}")
 # the git hash only where it is printed, so that a new commit does not rebuild
 # the whole library
 set_source_files_properties(${CMAKE_SOURCE_DIR}/src/blastsph/driver/run_driver.cpp
@@ -50,6 +57,20 @@ target_link_libraries(blastsph_study PUBLIC blastsph_lib PRIVATE OT Eigen3::Eige
 file(GLOB BLASTSPH_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/blastsph/*.cpp)
 add_executable(blastsph ${BLASTSPH_APP_SOURCES})
 target_link_libraries(blastsph PRIVATE blastsph_study blastsph_lib CLI11::CLI11)
+
+# the plotting helpers beside the executable (build/tools/*.py), found through
+# /proc/self/exe like the installed share/blastsph/tools (io/plot.cpp)
+file(GLOB BLASTSPH_TOOLS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tools/*.py)
+foreach(t ${BLASTSPH_TOOLS})
+  get_filename_component(n ${t} NAME)
+  configure_file(${t} ${CMAKE_BINARY_DIR}/tools/${n} COPYONLY)
+endforeach()
+
+include(GNUInstallDirs)
+install(TARGETS blastsph RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${BLASTSPH_TOOLS} DESTINATION ${CMAKE_INSTALL_DATADIR}/blastsph/tools)
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/cases/ DESTINATION ${CMAKE_INSTALL_DATADIR}/blastsph/cases
+  USE_SOURCE_PERMISSIONS)
 
 enable_testing()
 add_subdirectory(tests)

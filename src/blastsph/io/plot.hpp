@@ -11,8 +11,11 @@
 
 namespace blastsph::io {
 
-/// Folder holding plot_csv.py: $BLASTSPH_TOOLS_DIR if set and non-empty, else
-/// BLASTSPH_SOURCE_DIR "/tools" (compile definition from CMake), else empty.
+/// Folder holding plot_csv.py: $BLASTSPH_TOOLS_DIR if set and non-empty, else,
+/// relative to the running executable (/proc/self/exe, symlinks resolved),
+/// the first of `EXE_DIR/tools` (the build tree, where CMake copies tools/*.py)
+/// and `EXE_DIR/../share/blastsph/tools` (an installed prefix) that holds
+/// plot_csv.py; empty if neither does.
 std::filesystem::path tools_dir();
 
 /// Plots `y_columns` of `csv` against `x_column` into `png`.

@@ -1,6 +1,7 @@
 #include "blastsph/scene/build_particles.hpp"
 
 #include <cmath>
+#include <string>
 #include <numbers>
 
 #include "blastsph/core/kernel.hpp"
@@ -49,7 +50,9 @@ Particles<D> build_particles(const RunSpec& spec) {
   // rz: coordinates (r, z), r = (i + 1/2) dr from the axis; a particle is a
   // ring of full mass m = rho 2 pi r dr dz (docs/theory/rz.md 1)
   const bool rz = spec.geometry == "rz";
-  for (const ShapeSpec& s : spec.shapes) {
+  std::vector<uint32_t> shape_of;  // index in spec.shapes of each particle (carving check)
+  for (std::size_t si = 0; si < spec.shapes.size(); ++si) {
+    const ShapeSpec& s = spec.shapes[si];
     LatticeFill<D> fill = fill_shape<D>(s);
     // clip to the domain box (shapes reach beyond it only across symmetry planes)
     std::erase_if(fill.points, [&](const Vec<D>& p) {
@@ -65,6 +68,22 @@ Particles<D> build_particles(const RunSpec& spec) {
     for (std::size_t i = 0; i < P.size(); ++i)
       if (!inside_shape<D>(s, P.x[i])) keep.push_back(static_cast<uint32_t>(i));
     if (keep.size() != P.size()) {
+      // an earlier shape of another material that this one removes entirely is
+      // an ordering mistake (the enclosing shape must come first, docs/deck.md 9)
+      std::vector<std::size_t> before(si, 0), left(si, 0);
+      for (uint32_t j : shape_of) ++before[j];
+      for (uint32_t i : keep) ++left[shape_of[i]];
+      for (std::size_t j = 0; j < si; ++j) {
+        const ShapeSpec& e = spec.shapes[j];
+        if (before[j] > 0 && left[j] == 0 && e.material != s.material)
+          throw e.table->error(
+              "material", "every particle of this shape lies inside the later shapes[" + std::to_string(si) +
+                              "] of another material, which replaces them (a later shape carves an earlier "
+                              "one): list the enclosing shape first");
+      }
+      std::vector<uint32_t> kept_shape(keep.size());
+      for (std::size_t k = 0; k < keep.size(); ++k) kept_shape[k] = shape_of[keep[k]];
+      shape_of = std::move(kept_shape);
       P.permute(keep);  // keep[k] < size, so this gathers the kept ones first
       P.resize(keep.size());
     }
@@ -73,6 +92,7 @@ Particles<D> build_particles(const RunSpec& spec) {
                                        : eos::internal_energy_for_pressure(mat.eos, s.density, *s.pressure);
     const std::size_t n0 = P.size();
     P.resize(n0 + fill.points.size());
+    shape_of.resize(P.size(), static_cast<uint32_t>(si));
     for (std::size_t a = 0; a < fill.points.size(); ++a) {
       const std::size_t i = n0 + a;
       P.x[i] = fill.points[a];

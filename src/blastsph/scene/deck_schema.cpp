@@ -6,6 +6,7 @@
 #include <fstream>
 #include <numbers>
 #include <sstream>
+#include <unistd.h>
 
 #include "blastsph/core/kernel.hpp"
 #include "blastsph/scene/cylinder_charge.hpp"
@@ -257,6 +258,58 @@ void parse_wall(const io::DeckTable& root, RunSpec& spec) {
   spec.wall = w;
 }
 
+// Lattice points a shape gets (docs/deck.md 9), estimated from its size
+// without building them: exact for a box, the volume over spacing^d for a
+// sphere or cylinder (before clipping and carving). In double: a tiny spacing
+// must not overflow.
+double estimated_particles(const ShapeSpec& s, int dim) {
+  if (s.type == ShapeType::box) {
+    double n = 1.0;
+    for (int k = 0; k < dim; ++k) n *= std::max(1.0, std::round((s.max[k] - s.min[k]) / s.spacing));
+    return n;
+  }
+  const double r = s.radius / s.spacing;
+  if (s.type == ShapeType::cylinder) return std::numbers::pi * r * r * (s.length / s.spacing);
+  if (dim == 1) return 2.0 * r;
+  if (dim == 2) return std::numbers::pi * r * r;
+  return 4.0 / 3.0 * std::numbers::pi * r * r * r;
+}
+
+// A lower bound of the memory a run takes per particle: the particle store
+// (position, velocity, acceleration, about 15 scalars), the integrator's copy
+// of the state, the neighbour search's sorted copies and its pair list
+// (~10, ~30, ~75 neighbours in 1d, 2d, 3d). docs/deck.md 12.
+double bytes_per_particle(int dim) { return dim == 1 ? 256.0 : (dim == 2 ? 512.0 : 1024.0); }
+
+// Refuses a deck whose particles would not fit in this machine's physical
+// memory, before anything is allocated (docs/deck.md 12, "memory").
+void check_memory(const RunSpec& spec) {
+  double total = 0.0, largest = -1.0;
+  const ShapeSpec* worst = nullptr;
+  for (const ShapeSpec& s : spec.shapes) {
+    const double n = estimated_particles(s, spec.dim);
+    total += n;
+    if (n > largest) {
+      largest = n;
+      worst = &s;
+    }
+  }
+  if (worst == nullptr) return;
+  const double need = total * bytes_per_particle(spec.dim);
+  const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGESIZE);
+  const double have = pages > 0 && page > 0 ? static_cast<double>(pages) * static_cast<double>(page) : 0.0;
+  constexpr double kGiB = 1024.0 * 1024.0 * 1024.0;
+  if (have > 0.0 && need > have)
+    throw worst->table->error(
+        "spacing", fmt::format("the run would need at least {:.3g} GiB of memory ({:.3g} particles at about {:.0f} "
+                               "bytes each), more than the {:.3g} GiB of physical memory of this machine; increase "
+                               "the spacing (or lower --scale)",
+                               need / kGiB, total, bytes_per_particle(spec.dim), have / kGiB));
+  if (total > 2147483647.0)
+    throw worst->table->error("spacing", fmt::format("the run would have {:.3g} particles, more than 2^31 - 1; "
+                                                     "increase the spacing (or lower --scale)", total));
+}
+
 ParsedDeck parse_checked(io::Deck deck, double scale);
 
 // A required key that is missing because it was misspelt (`t_ned` for
@@ -340,6 +393,7 @@ ParsedDeck parse_checked(io::Deck deck, double scale) {
 
   for (const io::DeckTable& t : root.array_of_tables("shapes")) spec.shapes.push_back(parse_shape(t, spec));
   if (spec.shapes.empty()) throw root.error("shapes", "required key is missing (at least one [[shapes]] table)");
+  check_memory(spec);
   parse_wall(root, spec);
 
   for (const io::DeckTable& t : root.array_of_tables("energy_deposits")) {
