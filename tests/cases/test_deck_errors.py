@@ -18,6 +18,10 @@ import blastsph_testlib as lib  # noqa: E402
 ERROR_RE = re.compile(r"^blastsph: error: (?P<file>.+?):(?P<line>\d+):(?P<col>\d+): (?P<rest>.*)$")
 
 
+DIRECTORY = object()   # the deck path is a folder
+UNREADABLE = object()  # the deck file exists without read permission
+
+
 def case(name, deck, line, key, contains=(), col=None):
     """A bad deck: `deck` text (None: the deck file does not exist), the expected
     error line, key path (None when the error has no key) and message parts."""
@@ -170,6 +174,39 @@ def build_cases():
 
     # --- missing deck file (located at line 0, column 0)
     cases.append(case("missing deck file", None, 0, None, ["cannot open deck file"], col=0))
+    # --- unreadable deck file: a folder (root reads any file), and a file
+    # without read permission when not run as root
+    cases.append(case("deck path is a folder", DIRECTORY, 0, None, ["cannot open deck file", "is a directory"],
+                      col=0))
+    if os.geteuid() != 0:
+        cases.append(case("unreadable deck file", UNREADABLE, 0, None, ["cannot open deck file",
+                                                                        "Permission denied"], col=0))
+
+    # --- two materials: a shape whose particles all lie inside a later shape
+    # of another material (carved away entirely: the enclosing shape must come
+    # first, docs/deck.md 9)
+    air = "[[materials]]\nname = \"air\"\neos = \"ideal_gas\"\ngamma = 1.4\n\n[[shapes]]\ntype = \"box\"\n" \
+          "material = \"air\"\nmin = [-1.2]\nmax = [0.5]\nspacing = 0.02\ndensity = 1.0\npressure = 1.0\n\n[numerics]"
+    d = lib.replace_once(base, "[numerics]", air)
+    cases.append(case("shape carved away by a later shape of another material", d,
+                      lib.line_of(d, r'^material = "gas"', 1), "shapes[0].material",
+                      ["every particle of this shape lies inside the later shapes[2]", "list the enclosing shape first"]))
+
+    # --- a charge outside the domain
+    d = TNT_DECK.replace("max = [0.01]", "max = [0.03]", 1)
+    cases.append(case("charge beyond the domain", d, lib.line_of(d, r"^max = \[0.03\]"), "shapes[0].max",
+                      ["outside the [domain]"]))
+
+    # --- zero particles: a sphere smaller than half the spacing holds no lattice point
+    d = lib.replace_once(base, 'type = "box"\nmaterial = "gas"\nmin = [0.0]\nmax = [1.0]',
+                         'type = "sphere"\nmaterial = "gas"\ncenter = [0.5]\nradius = 0.001')
+    cases.append(case("shape with no particle", d, lib.line_of(d, r"^spacing = 0.08"), "shapes[1].spacing",
+                      ["holds no lattice point"]))
+
+    # --- a spacing so fine that the particles would not fit in memory
+    d = lib.replace_once(base, "spacing = 0.01", "spacing = 1.0e-10")
+    cases.append(case("particles beyond the physical memory", d, lib.line_of(d, r"^spacing = 1.0e-10"),
+                      "shapes[0].spacing", ["increase the spacing"]))
     return cases
 
 
@@ -209,7 +246,12 @@ def main():
     for c in build_cases():
         with lib.tempdir("deckerr") as tmp:
             deck_path = os.path.join(tmp, "deck.toml")
-            if c["deck"] is not None:
+            if c["deck"] is DIRECTORY:
+                os.mkdir(deck_path)
+            elif c["deck"] is UNREADABLE:
+                lib.write(deck_path, lib.sod_deck())
+                os.chmod(deck_path, 0)
+            elif c["deck"] is not None:
                 lib.write(deck_path, c["deck"])
             out = os.path.join(tmp, "out")
             for cmd in (["check", deck_path], ["run", deck_path, "-o", out]):
