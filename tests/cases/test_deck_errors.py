@@ -70,6 +70,31 @@ internal_energy = 0.0
 t_end = 1.0e-7
 """
 
+ARC_DECK = """units = "SI"
+geometry = "2d"
+[domain]
+min = [-1.0, -1.0]
+max = [1.0, 1.0]
+[[materials]]
+name = "gas"
+eos = "ideal_gas"
+gamma = 1.4
+[[shapes]]
+type = "box"
+material = "gas"
+min = [-1.0, -1.0]
+max = [1.0, 1.0]
+spacing = 0.1
+density = 1.0
+pressure = 1.0
+[[gauge_arcs]]
+center = [0.0, 0.0]
+radius = 0.5
+step_deg = {step}
+[numerics]
+t_end = 0.02
+"""
+
 
 def build_cases():
     base = lib.sod_deck()
@@ -207,6 +232,12 @@ def build_cases():
     d = lib.replace_once(base, "spacing = 0.01", "spacing = 1.0e-10")
     cases.append(case("particles beyond the physical memory", d, lib.line_of(d, r"^spacing = 1.0e-10"),
                       "shapes[0].spacing", ["increase the spacing"]))
+
+    # --- a gauge arc whose step would make an absurd number of gauges (found
+    # by the deck fuzzer: 1e-300 overflowed the int count)
+    d = ARC_DECK.format(step="1e-300")
+    cases.append(case("gauge arc step too small", d, lib.line_of(d, r"^step_deg"), "gauge_arcs[0].step_deg",
+                      ["more than 10000", "increase step_deg"]))
     return cases
 
 

@@ -43,8 +43,9 @@ void parse_numerics(const io::DeckTable& t, NumericsConfig& n, double scale) {
   n.interface = t.get_choice("interface", {"contact", "standard"}, "contact") == "contact"
                     ? InterfaceModel::contact
                     : InterfaceModel::standard;
-  n.shepard_every = static_cast<int>(t.get_int_or("shepard_every", 0, io::Range::non_negative()));
-  n.reorder_every = static_cast<int>(t.get_int_or("reorder_every", 20, io::Range::non_negative()));
+  // int fields: the range keeps the value representable (1e10 wrapped around)
+  n.shepard_every = static_cast<int>(t.get_int_or("shepard_every", 0, io::Range::closed(0, 2147483647)));
+  n.reorder_every = static_cast<int>(t.get_int_or("reorder_every", 20, io::Range::closed(0, 2147483647)));
   n.t_end = t.get_double("t_end", io::Range::positive());
   n.dt_min = t.get_double_or("dt_min", 1e-14, io::Range::positive());
   n.dt_max = t.get_double_or("dt_max", std::numeric_limits<double>::infinity(), io::Range::positive());
@@ -242,8 +243,9 @@ void parse_wall(const io::DeckTable& root, RunSpec& spec) {
   // of twice the kernel reach catches every crossing of one step
   const double band = 2.0 * kernel::kappa * spec.numerics.h_factor * spacing;
   w.thickness = t->get_double_or("thickness", band, io::Range::positive());
-  w.nx = static_cast<int>(t->get_int_or("nx", 1, io::Range::positive()));
-  w.ny = static_cast<int>(t->get_int_or("ny", 1, io::Range::positive()));
+  // at most 10^4 cells per axis (the sensor grid is nx x ny cells per record)
+  w.nx = static_cast<int>(t->get_int_or("nx", 1, io::Range::closed(1, 10000)));
+  w.ny = static_cast<int>(t->get_int_or("ny", 1, io::Range::closed(1, 10000)));
   const double c = w.center[static_cast<std::size_t>(w.axis)];
   if (c < spec.domain_min[static_cast<std::size_t>(w.axis)] || c > spec.domain_max[static_cast<std::size_t>(w.axis)])
     throw t->error("center", "the wall plane lies outside the [domain] box");

@@ -42,6 +42,7 @@ void parse_gauges(const io::DeckTable& root, RunSpec& spec) {
     g.p_ambient = t.get_double_or("p_ambient", 0.0);
     add(t, "name", g);
   }
+  constexpr double kMaxArcGauges = 10000.0;
   for (const io::DeckTable& t : root.array_of_tables("gauge_arcs")) {
     if (spec.dim != 2) throw t.error("center", "[[gauge_arcs]] needs geometry 2d or rz");
     const std::string prefix = t.get_string_or("name", "theta");
@@ -53,7 +54,13 @@ void parse_gauges(const io::DeckTable& root, RunSpec& spec) {
     if (a1 < a0) throw t.error("to_deg", "must be >= from_deg");
     const int mat = material_index(t, spec);
     const double pamb = t.get_double_or("p_ambient", 0.0);
-    const int n = static_cast<int>(std::floor((a1 - a0) / da + 1e-9));
+    // in double first: a tiny step must neither overflow the int nor make
+    // millions of gauges (docs/deck.md 17)
+    const double steps = std::floor((a1 - a0) / da + 1e-9);
+    if (steps + 1.0 > kMaxArcGauges)
+      throw t.error("step_deg", fmt::format("gives {:.3g} gauges from from_deg to to_deg, more than {:g}; "
+                                            "increase step_deg", steps + 1.0, kMaxArcGauges));
+    const int n = static_cast<int>(steps);
     for (int i = 0; i <= n; ++i) {
       const double deg = a0 + i * da;
       const double th = deg * std::numbers::pi / 180.0;
