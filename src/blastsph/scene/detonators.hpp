@@ -41,7 +41,7 @@ void assign_lighting_times(Particles<D>& P, const RunSpec& spec) {
   for (const Material& m : spec.materials) any = any || m.burn.has_value();
   if (!any) return;
   const auto sources = burn_sources<D>(spec);
-  auto& tl = P.extra_field("lighting_time", kNotExplosive);
+  P.extra_field("lighting_time", kNotExplosive);
   P.extra_field("burn_fraction", 0.0);
   // the state at burn-out (F first reaches 1) and which term drove it
   // (1: lighting-time F1, 2: compression F2; 0: not burnt out yet), the
@@ -49,6 +49,9 @@ void assign_lighting_times(Particles<D>& P, const RunSpec& spec) {
   P.extra_field("burnout_V", 0.0);
   P.extra_field("burnout_pressure", 0.0);
   P.extra_field("burnout_term", 0.0);
+  // looked up after the last extra_field: adding a field may move the others
+  // (AddressSanitizer: heap-use-after-free when the reference was taken first)
+  auto& tl = P.extra_field("lighting_time");
   for (std::size_t i = 0; i < P.size(); ++i) {
     const Material& m = spec.materials[static_cast<std::size_t>(P.mat[i])];
     if (!m.burn) continue;
