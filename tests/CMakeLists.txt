@@ -3,7 +3,10 @@ file(GLOB UNIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(unit_tests ${UNIT_SOURCES})
 target_link_libraries(unit_tests PRIVATE blastsph_study blastsph_lib GTest::gtest GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE BLASTSPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+# the plotting helpers are found beside blastsph (build/tools), not beside
+# tests/unit_tests: point the plot tests at them
+gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit
+  ENVIRONMENT BLASTSPH_TOOLS_DIR=${CMAKE_BINARY_DIR}/tools)
 
 file(GLOB VERIF_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/verification/*.cpp)
 if(VERIF_SOURCES)
