@@ -261,12 +261,19 @@ int drive(ParsedDeck& parsed, const RunOptions& opt, const std::string& deck_tex
       while (next_output <= solver.time() * (1.0 + 1e-12)) next_output += spec.output.interval;
     }
     if (!solver.finished() && !force_fell) {
+      std::string failed;
       if (ck_every > 0.0 && solver.time() >= next_checkpoint * (1.0 - 1e-12)) {
         while (next_checkpoint <= solver.time() * (1.0 + 1e-12)) next_checkpoint += ck_every;
-        checkpoint("checkpoint_every");
+        failed = checkpoint("checkpoint_every");
       } else if (ck_wall > 0.0 && wall_now() - last_checkpoint_wall >= ck_wall) {
-        checkpoint("checkpoint_every_wall_s");
+        failed = checkpoint("checkpoint_every_wall_s");
       }
+      // a run that cannot save its state stops (a full disk, a quota): the
+      // previous checkpoint.h5 is untouched, the run restarts from it (exit 1)
+      if (!failed.empty())
+        throw std::runtime_error(fmt::format("{}; the run stops at step {} (t = {:.6e} s); the last checkpoint "
+                                             "written, if any, is intact: blastsph run --restart {}",
+                                             failed, solver.steps(), solver.time(), out.string()));
     }
     const double wall = wall_now();
     if (!opt.quiet && wall - last_progress >= spec.output.progress_interval) {

@@ -9,6 +9,9 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <vector>
+
+#include <fmt/format.h>
 
 namespace blastsph::io {
 
@@ -193,20 +196,43 @@ herr_t visit(hid_t group, const char* name, const H5L_info_t* info, void* op) {
   return 0;
 }
 
-/// The HDF5 file `tmp`, closed and fsynced.
+/// The HDF5 file `tmp`, closed and fsynced. The file is built in memory (HDF5
+/// core driver, no backing store) and its bytes are written here with plain
+/// write(2) calls: a full disk or a file-size limit is then an error of ours,
+/// reported with errno, and never a failed write inside HDF5 (which leaves
+/// the file open in the library and crashed it at exit, docs/checkpoint.md).
 void write_file(const std::filesystem::path& tmp, const CheckpointData& d) {
+  std::vector<unsigned char> image;
   {
-    Handle f(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
+    Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+    check(H5Pset_fapl_core(fapl, 1 << 20, 0), tmp, "memory file driver");
+    Handle f(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), H5Fclose);
     if (f < 0) fail(tmp, "cannot create");
     Handle lcpl(H5Pcreate(H5P_LINK_CREATE), H5Pclose);
     check(H5Pset_create_intermediate_group(lcpl, 1), tmp, "link property");
     for (const auto& [key, it] : d.items()) write_item(f, key, it, lcpl, tmp);
     check(H5Fflush(f, H5F_SCOPE_GLOBAL), tmp, "flush");
-    const hid_t id = f.id;
-    f.id = -1;
-    check(H5Fclose(id), tmp, "close");
+    const ssize_t size = H5Fget_file_image(f, nullptr, 0);
+    if (size <= 0) fail(tmp, "cannot get the file image");
+    image.resize(static_cast<std::size_t>(size));
+    if (H5Fget_file_image(f, image.data(), image.size()) != size) fail(tmp, "cannot copy the file image");
   }
-  fsync_path(tmp, O_RDONLY);
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) fail(tmp, std::string("cannot create: ") + std::strerror(errno));
+  std::size_t done = 0;
+  while (done < image.size()) {
+    const ssize_t w = ::write(fd, image.data() + done, image.size() - done);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) {
+      const int err = w < 0 ? errno : ENOSPC;
+      ::close(fd);
+      fail(tmp, fmt::format("write failed after {} of {} bytes: {}", done, image.size(), std::strerror(err)));
+    }
+    done += static_cast<std::size_t>(w);
+  }
+  const int r = ::fsync(fd);
+  const int err = errno;
+  if (::close(fd) != 0 || r != 0) fail(tmp, std::string("fsync/close: ") + std::strerror(r != 0 ? err : errno));
 }
 
 }  // namespace

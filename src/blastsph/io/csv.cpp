@@ -2,6 +2,9 @@
 /// CSV writing and reading.
 #include "blastsph/io/csv.hpp"
 
+#include <cerrno>
+#include <cstring>
+
 #include <fmt/format.h>
 
 #include <cmath>
@@ -97,13 +100,13 @@ void CsvWriter::row(const std::vector<double>& values) {
   }
   line += '\n';
   out_ << line;
-  if (!out_) throw std::runtime_error("write failed: " + file_.string());
+  if (!out_) throw std::runtime_error("write failed: " + file_.string() + ": " + std::strerror(errno));
   ++rows_;
 }
 
 void CsvWriter::flush() {
   out_.flush();
-  if (!out_) throw std::runtime_error("write failed: " + file_.string());
+  if (!out_) throw std::runtime_error("write failed: " + file_.string() + ": " + std::strerror(errno));
 }
 
 std::vector<std::vector<double>> read_csv(const std::filesystem::path& file,

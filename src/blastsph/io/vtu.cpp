@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <bit>
+#include <cerrno>
 #include <cstring>
 #include <fstream>
 #include <functional>
@@ -254,7 +255,12 @@ void write_vtu(const std::filesystem::path& file, std::size_t n, int dim,
     const std::string tail = "\n  </AppendedData>\n</VTKFile>\n";
     os.write(tail.data(), static_cast<std::streamsize>(tail.size()));
     os.close();
-    if (!os) throw std::runtime_error("write failed: " + tmp.string());
+    if (!os) {  // a full disk, a quota: say why, leave no partial file
+      const int err = errno;
+      std::error_code ignored;
+      std::filesystem::remove(tmp, ignored);
+      throw std::runtime_error("write failed: " + tmp.string() + ": " + std::strerror(err));
+    }
   }
   std::error_code ec;
   std::filesystem::rename(tmp, file, ec);
