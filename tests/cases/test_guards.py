@@ -119,17 +119,19 @@ def main():
     with lib.tempdir("guards") as tmp:
         # (a) dt collapse: dt_min far above the first CFL step (~1.5e-3 s)
         run_failing(exe, chk, tmp, "dt_collapse", lib.sod_deck(numerics_extra="dt_min = 1.0"),
-                    stderr_parts=["dt", "dt_min"], reason_parts=["dt", "dt_min"], want_particle_id=True)
+                    stderr_parts=["dt", "dt_min"], reason_parts=["dt", "dt_min", "material 'gas'", "at x = ("],
+                    want_particle_id=True)
         # (b) energy guard: any round-off drift exceeds 1e-12
         s = run_failing(exe, chk, tmp, "energy", lib.sod_deck(numerics_extra="energy_error_max = 1e-12"),
-                        stderr_parts=["energy"], reason_parts=["energy", "energy_error_max"],
-                        want_particle_id=False)
+                        stderr_parts=["energy"],
+                        reason_parts=["energy", "energy_error_max", "particle id", "material 'gas'", "at x = ("],
+                        want_particle_id=True)
         if s is not None:
             chk.check(abs(s.get("energy_error", 1.0)) <= 1e-12,
                       f"energy: summary energy_error {s.get('energy_error')} is not that of the last good state")
         # (c) a NaN produced by the solver (see NAN_DECK)
         s = run_failing(exe, chk, tmp, "nan", NAN_DECK, stderr_parts=["non-finite"],
-                        reason_parts=["non-finite", "nan"], want_particle_id=True)
+                        reason_parts=["non-finite", "nan", "material", "at x = ("], want_particle_id=True)
         # (d) max_steps reached before t_end
         run_failing(exe, chk, tmp, "max_steps", lib.sod_deck(numerics_extra="max_steps = 3"),
                     stderr_parts=["max_steps"], reason_parts=["max_steps"], want_particle_id=False)

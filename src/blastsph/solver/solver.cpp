@@ -375,8 +375,11 @@ bool Solver<G, K>::step() {
     }
     failure_ = {true,
                 fmt::format("time step collapsed: dt = {:.3e} s < dt_min = {:.3e} s at step {} (t = {:.6e} s); "
-                            "smallest h/(c+|v|) at particle id {} (h = {:.3e}, c = {:.3e}, |v| = {:.3e})",
-                            dt_next_, cfg_.dt_min, steps_, t_, P_.id[wi], P_.h[wi], P_.c[wi], norm(P_.v[wi])),
+                            "smallest h/(c+|v|) at particle id {} material '{}' at x = {} (h = {:.3e}, c = {:.3e}, "
+                            "|v| = {:.3e})",
+                            dt_next_, cfg_.dt_min, steps_, t_, P_.id[wi],
+                            mats_[static_cast<std::size_t>(P_.mat[wi])].name, vec_text(P_.x[wi]), P_.h[wi], P_.c[wi],
+                            norm(P_.v[wi])),
                 P_.id[wi]};
     return false;
   }
@@ -411,10 +414,23 @@ bool Solver<G, K>::step() {
   if (ok) {
     const double err = energy_error();
     if (!(std::abs(err) <= cfg_.energy_error_max)) {
+      // name the particle whose energy changed most in this step
+      std::size_t worst = 0;
+      double dmax = -1.0;
+      for (std::size_t i = 0; i < std::min(P_.size(), backup_.size()); ++i) {
+        if (!P_.active[i]) continue;
+        const double d = std::abs(P_.m[i] * (P_.e[i] + 0.5 * norm2(P_.v[i])) -
+                                  backup_.m[i] * (backup_.e[i] + 0.5 * norm2(backup_.v[i])));
+        if (d > dmax) dmax = d, worst = i;
+      }
       failure_ = {true,
-                  fmt::format("energy error {:.3e} exceeds energy_error_max = {:.3e} at step {} (t = {:.6e} s)",
-                              err, cfg_.energy_error_max, steps_ + 1, t_ + dt),
-                  -1};
+                  fmt::format("energy error {:.3e} exceeds energy_error_max = {:.3e} at step {} (t = {:.6e} s); "
+                              "largest change of one particle's energy in the step: {:.3e} J, particle id {} "
+                              "material '{}' at x = {} (v = {}) rho = {:.6e} e = {:.6e} p = {:.6e}",
+                              err, cfg_.energy_error_max, steps_ + 1, t_ + dt, dmax, P_.id[worst],
+                              mats_[static_cast<std::size_t>(P_.mat[worst])].name, vec_text(P_.x[worst]),
+                              vec_text(P_.v[worst]), P_.rho[worst], P_.e[worst], P_.p[worst]),
+                  P_.id[worst]};
       ok = false;
     }
   }
