@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <fstream>
 #include <iostream>
+#include <stdexcept>
 #include <string>
 
 #include "blastsph/driver/sensor_recorder.hpp"
@@ -75,6 +76,43 @@ vtu = false
                      fmt::arg("H", height), fmt::arg("dx", dx), fmt::arg("vz", vz), fmt::arg("top", top),
                      fmt::arg("c", 0.5 * L), fmt::arg("W", 3 * L), fmt::arg("t_end", t_end),
                      fmt::arg("wall_extra", wall_extra));
+}
+
+
+// The planar reflection of PlanarShockReflectsWithExactPressure (both wall
+// models): gas (rho, p) = (1, 1), gamma 1.4, at u = -1 onto the wall z = 0,
+// 4 x 4 x 120 particles; returns the wall pressure averaged over the second
+// half of the run (after the start-up transient) and p* of the exact
+// symmetric Riemann problem (rho, +1, p) | (rho, -1, p) (Toro ch. 4). The free
+// top sends a rarefaction down at |u| + c = 2.18: at t_end it has come 0.26
+// from the top, far above the reflected shock (< 0.05 from the wall).
+struct Reflection {
+  double p_mean = 0.0, p_star = 0.0, energy_error = 0.0;
+  std::size_t reflected = 0;
+};
+Reflection planar_reflection(const std::string& wall_extra) {
+  const double dx = 0.005;
+  const int n = 4;
+  const double L = n * dx, H = 0.6, t_end = 0.12;
+  ParsedDeck pd = parse_run_spec(column_deck(dx, n, H, -1.0, t_end, "", wall_extra), "shock.toml");
+  Simulation<Geom3D> sim(pd.spec);
+  sim.solver->initialise();
+  SensorRecorder<3> sensor(pd.spec);
+  double sum = 0.0, tsum = 0.0, t_prev = 0.0, p_prev = 0.0;
+  while (!sim.solver->finished()) {
+    if (!sim.solver->step()) throw std::runtime_error(sim.solver->failure().reason);
+    const double t = sim.solver->time();
+    sensor.record(t, sim.particles, *sim.solver->wall_accelerations());
+    const double p = -sensor.force()[2] / (L * L);
+    if (t_prev >= 0.5 * t_end) {
+      sum += 0.5 * (p + p_prev) * (t - t_prev);
+      tsum += t - t_prev;
+    }
+    t_prev = t;
+    p_prev = p;
+  }
+  const theory::ExactRiemann exact({1.0, 1.0, 1.0, 1.4}, {1.0, -1.0, 1.0, 1.4}, 0.0);
+  return {sum / tsum, exact.p_star(), sim.solver->energy_error(), sim.solver->wall_reflected()};
 }
 
 }  // namespace
@@ -149,40 +187,13 @@ TEST(SensorWall, MomentAboutAnOffsetCentre) {
 }
 
 TEST(SensorWall, PlanarShockReflectsWithExactPressure) {
-  // gas (rho, p) = (1, 1), gamma 1.4, moving at u = -1 onto the wall z = 0: a
-  // reflected shock with the wall pressure p* of the symmetric Riemann
-  // problem (rho, +1, p) | (rho, -1, p) (Toro ch. 4, theory/riemann_exact).
-  const double dx = 0.005;
-  const int n = 4;  // 4 x 4 x 120 particles: the symmetry planes make it a 1-D flow
-  const double L = n * dx, H = 0.6, t_end = 0.12;
-  ParsedDeck pd = parse_run_spec(column_deck(dx, n, H, -1.0, t_end, ""), "shock.toml");
-  Simulation<Geom3D> sim(pd.spec);
-  sim.solver->initialise();
-  SensorRecorder<3> sensor(pd.spec);
-  const theory::ExactRiemann exact({1.0, 1.0, 1.0, 1.4}, {1.0, -1.0, 1.0, 1.4}, 0.0);
-  const double p_star = exact.p_star();
-  // the free top sends a rarefaction down at |u| + c = 2.18: at t_end it has
-  // come 0.26 from the top, far above the reflected shock (< 0.05 from the wall)
-  double sum = 0.0, tsum = 0.0, t_prev = 0.0, p_prev = 0.0;
-  while (!sim.solver->finished()) {
-    ASSERT_TRUE(sim.solver->step()) << sim.solver->failure().reason;
-    const double t = sim.solver->time();
-    sensor.record(t, sim.particles, *sim.solver->wall_accelerations());
-    const double p = -sensor.force()[2] / (L * L);
-    if (t_prev >= 0.5 * t_end) {  // mean over the second half (after the start-up transient)
-      sum += 0.5 * (p + p_prev) * (t - t_prev);
-      tsum += t - t_prev;
-    }
-    t_prev = t;
-    p_prev = p;
-  }
-  const double p_mean = sum / tsum;
+  const Reflection r = planar_reflection("");
   // 5 %: the tolerance for a resolved planar reflection (wall heating
   // disturbs the density next to the wall, not the pressure)
-  EXPECT_NEAR(p_mean / p_star, 1.0, 0.05) << "wall pressure " << p_mean << " exact " << p_star;
-  RecordProperty("wall_pressure_over_exact", fmt::format("{:.4f}", p_mean / p_star));
-  std::cout << fmt::format("reflected pressure: SPH wall mean {:.5f}, exact p* {:.5f}, ratio {:.4f}\n", p_mean,
-                           p_star, p_mean / p_star);
+  EXPECT_NEAR(r.p_mean / r.p_star, 1.0, 0.05) << "wall pressure " << r.p_mean << " exact " << r.p_star;
+  RecordProperty("wall_pressure_over_exact", fmt::format("{:.4f}", r.p_mean / r.p_star));
+  std::cout << fmt::format("reflected pressure: SPH wall mean {:.5f}, exact p* {:.5f}, ratio {:.4f}\n", r.p_mean,
+                           r.p_star, r.p_mean / r.p_star);
 }
 
 // The second wall model, fixed boundary particles with the fluid's pressure
@@ -223,34 +234,11 @@ TEST(SensorWallBoundaryParticles, GasAtRestStaysAtRest) {
 }
 
 TEST(SensorWallBoundaryParticles, PlanarShockReflectsWithExactPressure) {
-  const double dx = 0.005;
-  const int n = 4;
-  const double L = n * dx, H = 0.6, t_end = 0.12;
-  ParsedDeck pd = parse_run_spec(column_deck(dx, n, H, -1.0, t_end, "", "model = \"boundary_particles\""),
-                                 "shock_bp.toml");
-  Simulation<Geom3D> sim(pd.spec);
-  sim.solver->initialise();
-  SensorRecorder<3> sensor(pd.spec);
-  const theory::ExactRiemann exact({1.0, 1.0, 1.0, 1.4}, {1.0, -1.0, 1.0, 1.4}, 0.0);
-  const double p_star = exact.p_star();
-  double sum = 0.0, tsum = 0.0, t_prev = 0.0, p_prev = 0.0;
-  while (!sim.solver->finished()) {
-    ASSERT_TRUE(sim.solver->step()) << sim.solver->failure().reason;
-    const double t = sim.solver->time();
-    sensor.record(t, sim.particles, *sim.solver->wall_accelerations());
-    const double p = -sensor.force()[2] / (L * L);
-    if (t_prev >= 0.5 * t_end) {
-      sum += 0.5 * (p + p_prev) * (t - t_prev);
-      tsum += t - t_prev;
-    }
-    t_prev = t;
-    p_prev = p;
-  }
-  const double p_mean = sum / tsum;
+  const Reflection r = planar_reflection("model = \"boundary_particles\"");
   std::cout << fmt::format("boundary particles, reflected pressure: SPH wall mean {:.5f}, exact p* {:.5f}, ratio "
                            "{:.4f}; energy error {:.2e}; reflected at the wall {}\n",
-                           p_mean, p_star, p_mean / p_star, sim.solver->energy_error(), sim.solver->wall_reflected());
-  EXPECT_NEAR(p_mean / p_star, 1.0, 0.05) << "wall pressure " << p_mean << " exact " << p_star;
+                           r.p_mean, r.p_star, r.p_mean / r.p_star, r.energy_error, r.reflected);
+  EXPECT_NEAR(r.p_mean / r.p_star, 1.0, 0.05) << "wall pressure " << r.p_mean << " exact " << r.p_star;
 }
 
 TEST(SensorWall, BadNormalNamesTheKey) {
