@@ -41,11 +41,10 @@ list(FILTER BLASTSPH_LIB_SOURCES EXCLUDE REGEX "/src/blastsph/study/")
 add_library(blastsph_lib STATIC ${BLASTSPH_LIB_SOURCES})
 target_include_directories(blastsph_lib PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_compile_definitions(blastsph_lib PUBLIC BLASTSPH_VERSION="${PROJECT_VERSION}")
-# the git hash only where it is printed, so that a new commit does not rebuild
-# the whole library
-set_source_files_properties(${CMAKE_SOURCE_DIR}/src/blastsph/driver/run_driver.cpp
-  ${CMAKE_SOURCE_DIR}/apps/blastsph/cmd_version.cpp
-  PROPERTIES COMPILE_DEFINITIONS "BLASTSPH_GIT_HASH=\"${BLASTSPH_GIT_HASH}\"")
+# the git hash in a generated source (core/build_info.hpp), so that a new
+# commit recompiles that one file, not every object of the library
+configure_file(${CMAKE_SOURCE_DIR}/cmake/git_hash.cpp.in ${CMAKE_BINARY_DIR}/generated/git_hash.cpp @ONLY)
+target_sources(blastsph_lib PRIVATE ${CMAKE_BINARY_DIR}/generated/git_hash.cpp)
 target_link_libraries(blastsph_lib PUBLIC OpenMP::OpenMP_CXX tomlplusplus::tomlplusplus fmt::fmt nlohmann_json::nlohmann_json)
 # HDF5 checkpoints (docs/checkpoint.md): only io/checkpoint.cpp sees the C API headers
 enable_language(C)  # FindHDF5 probes its C component with the C compiler

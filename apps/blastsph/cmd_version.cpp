@@ -1,5 +1,6 @@
 #include <iostream>
 
+#include "blastsph/core/build_info.hpp"
 #include "commands.hpp"
 
 namespace blastsph::cli {
@@ -7,7 +8,7 @@ namespace blastsph::cli {
 Action add_version(CLI::App& app) {
   app.add_subcommand("version", "print the version and build");
   return [] {
-    std::cout << "blastsph " << BLASTSPH_VERSION << " (git " << BLASTSPH_GIT_HASH << ")\n";
+    std::cout << "blastsph " << BLASTSPH_VERSION << " (git " << git_hash() << ")\n";
     return 0;
   };
 }

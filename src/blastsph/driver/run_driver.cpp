@@ -1,5 +1,7 @@
 #include "blastsph/driver/run_driver.hpp"
 
+#include "blastsph/core/build_info.hpp"
+
 #include <omp.h>
 
 #include <chrono>
@@ -110,7 +112,7 @@ int drive(ParsedDeck& parsed, const RunOptions& opt, const std::string& deck_tex
   if (!restart)
     parsed.deck.write_resolved((out / "deck.resolved.toml").string(),
                                fmt::format("# blastsph {} (git {}), scale = {}\n", BLASTSPH_VERSION,
-                                           BLASTSPH_GIT_HASH, opt.scale));
+                                           git_hash(), opt.scale));
   std::ofstream log(out / "log.txt", restart ? std::ios::app : std::ios::out);
   auto say = [&](const std::string& line) {
     log << line << '\n';
@@ -118,7 +120,7 @@ int drive(ParsedDeck& parsed, const RunOptions& opt, const std::string& deck_tex
   };
   const int threads = omp_get_max_threads();
   say(fmt::format("blastsph {} (git {}); deck {}; geometry {}; {} particles; {} threads", BLASTSPH_VERSION,
-                  BLASTSPH_GIT_HASH, spec.deck_file, spec.geometry, sim.particles.size(), threads));
+                  git_hash(), spec.deck_file, spec.geometry, sim.particles.size(), threads));
   io::JsonObject summary;
   summary.set("status", "running").set("deck", spec.deck_file).set("geometry", spec.geometry);
   summary.set("particles", static_cast<std::int64_t>(sim.particles.size())).set("threads", threads);
@@ -206,7 +208,7 @@ int drive(ParsedDeck& parsed, const RunOptions& opt, const std::string& deck_tex
   // returns "" or why it failed (the previous checkpoint is then kept)
   auto checkpoint = [&](const char* why) -> std::string {
     io::CheckpointData c;
-    save_header(c, fmt::format("{} (git {})", BLASTSPH_VERSION, BLASTSPH_GIT_HASH), deck_text, parsed);
+    save_header(c, fmt::format("{} (git {})", BLASTSPH_VERSION, git_hash()), deck_text, parsed);
     c.put_int("run/step", solver.steps());
     c.put("run/time", solver.time());
     c.put("run/dt", solver.dt());
