@@ -15,12 +15,14 @@
 #include <fstream>
 #include <limits>
 #include <memory>
+#include <sstream>
 #include <vector>
 
 #include "blastsph/core/kernel.hpp"
 #include "blastsph/core/particles.hpp"
 #include "blastsph/io/checkpoint.hpp"
 #include "blastsph/io/csv.hpp"
+#include "blastsph/io/json.hpp"
 #include "blastsph/io/plot.hpp"
 #include "blastsph/physics/rz_area.hpp"
 #include "blastsph/scene/run_spec.hpp"
@@ -137,7 +139,7 @@ class GaugeRecorder {
     csv_->flush();
     std::vector<std::string> cols = {"gauge", "peak_pressure", "peak_time", "arrival_time", "impulse"};
     for (int k = 0; k < D; ++k) cols.insert(cols.begin() + 1 + k, k == 0 ? (rz_ ? "r" : "x") : (k == 1 ? (rz_ ? "z" : "y") : "z"));
-    std::ofstream f(dir_ / "gauge_summary.csv");
+    std::ostringstream f;  // written whole under a temporary name, then renamed
     for (std::size_t c = 0; c < cols.size(); ++c) f << (c ? "," : "") << cols[c];
     f << '\n';
     f.precision(10);
@@ -155,6 +157,7 @@ class GaugeRecorder {
       for (int k = 0; k < D; ++k) f << ',' << gs.position[static_cast<std::size_t>(k)];
       f << ',' << peak_[g] << ',' << t_peak_[g] << ',' << arrival << ',' << impulse_[g] << '\n';
     }
+    io::write_text_atomic(dir_ / "gauge_summary.csv", f.str());
     std::vector<std::string> names;
     for (const GaugeSpec& g : spec_.gauges) names.push_back(g.name);
     if (spec_.output.plots)

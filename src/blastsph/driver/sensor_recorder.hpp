@@ -28,6 +28,8 @@
 #include "blastsph/io/checkpoint.hpp"
 #include "blastsph/io/csv.hpp"
 #include "blastsph/io/json.hpp"
+
+#include <sstream>
 #include "blastsph/io/plot.hpp"
 #include "blastsph/scene/run_spec.hpp"
 
@@ -218,7 +220,7 @@ class SensorRecorder {
   void draw_max_map() const {
     const std::filesystem::path csv = dir_ / "sensor_maxp_points.csv";
     {
-      std::ofstream f(csv);
+      std::ostringstream f;  // written whole under a temporary name, then renamed
       f << "x,y,value,spacing\n";
       f.precision(10);
       const double du = w_.size[0] / w_.nx, dv = w_.size[1] / w_.ny;
@@ -229,6 +231,7 @@ class SensorRecorder {
             << w_.center[static_cast<std::size_t>(w_.tangent[1])] - 0.5 * w_.size[1] + (j + 0.5) * dv << ','
             << std::max(p_max_[k].value, 0.0) << ',' << std::min(du, dv) << '\n';
         }
+      io::write_text_atomic(csv, f.str());
     }
     io::draw_field_image(csv, dir_ / "sensor_maxp.png",
                          {{"geometry", "2d"}, {"field-label", "max pressure [Pa]"},
@@ -238,7 +241,7 @@ class SensorRecorder {
   template <class F>
   void write_map(const std::filesystem::path& file, const char* value_cols, F&& value) const {
     const char* ax = "xyz";
-    std::ofstream f(file);
+    std::ostringstream f;  // written whole under a temporary name, then renamed
     f << "i,j," << ax[w_.tangent[0]] << ',' << ax[w_.tangent[1]] << ',' << value_cols << '\n';
     f.precision(10);
     const double du = w_.size[0] / w_.nx, dv = w_.size[1] / w_.ny;
@@ -251,6 +254,7 @@ class SensorRecorder {
         value(k, f);
         f << '\n';
       }
+    io::write_text_atomic(file, f.str());
   }
 
   static std::vector<std::string> columns() {

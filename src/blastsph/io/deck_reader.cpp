@@ -1,6 +1,7 @@
 /// \file deck_reader.cpp
 /// Implementation of the strict TOML deck reader (see deck_reader.hpp).
 #include "blastsph/io/deck_reader.hpp"
+#include "blastsph/io/json.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -667,9 +668,7 @@ std::string Deck::resolved_text() const {
 }
 
 void Deck::write_resolved(const std::string& path, std::string_view header) const {
-  std::ofstream out(path, std::ios::binary);
-  out << header << resolved_text();
-  if (!out) throw std::runtime_error("cannot write " + path);
+  write_text_atomic(path, std::string(header) + resolved_text());  // temporary name, then renamed
 }
 
 const std::string& Deck::file() const { return state_->file; }
