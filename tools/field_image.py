@@ -17,6 +17,7 @@ Exit status: 0 written, 2 bad arguments or data, 3 matplotlib missing.
 """
 import argparse
 import csv
+import os
 import sys
 
 WIDTH_IN, HEIGHT_IN, DPI = 8.0, 6.0, 100
@@ -120,10 +121,14 @@ def main():
         sc.set_clip_on(True)
     if args.geometry == "1d":
         fig.tight_layout()
+    tmp = args.png + ".tmp.png"  # written under a temporary name, then renamed
     try:
-        fig.savefig(args.png, dpi=DPI)
+        fig.savefig(tmp, dpi=DPI)
+        os.replace(tmp, args.png)
     except OSError as e:
         print(f"field_image.py: cannot write {args.png}: {e}", file=sys.stderr)
+        if os.path.exists(tmp):
+            os.remove(tmp)
         return 2
     return 0
 

@@ -12,6 +12,7 @@ Exit status: 0 written, 2 bad arguments or data, 3 matplotlib missing.
 import argparse
 import csv
 import math
+import os
 import sys
 
 
@@ -85,10 +86,14 @@ def main():
     if len(args.y) > 1:
         ax.legend()
     fig.tight_layout()
+    tmp = args.png + ".tmp.png"  # written under a temporary name, then renamed
     try:
-        fig.savefig(args.png, dpi=120)
+        fig.savefig(tmp, dpi=120)
+        os.replace(tmp, args.png)
     except OSError as e:
         print(f"plot_csv.py: cannot write {args.png}: {e}", file=sys.stderr)
+        if os.path.exists(tmp):
+            os.remove(tmp)
         return 2
     return 0
 
