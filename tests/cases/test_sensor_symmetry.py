@@ -56,7 +56,7 @@ def run_design(exe, chk, tmp, deck_text, phi, theta):
     summ = lib.read_json(os.path.join(out, "summary.json"))
     header, rows = lib.read_csv(os.path.join(out, "sensor.csv"))
     rt = [r[header.index("R_total")] for r in rows]
-    chk.check("end_condition" in summ and rt[-1] < 0.05 * max(rt) and all(v >= 0.05 * max(rt) for v in rt[-2:-1]),
+    chk.check("end_condition" in summ and len(rt) >= 2 and rt[-1] < 0.05 * max(rt) and rt[-2] >= 0.05 * max(rt),
               f"{name}: end condition: {summ.get('end_condition')!r}, last R_total {rt[-1]:.4e} vs peak "
               f"{max(rt):.4e} (the step before must still be above 5 %)")
     s["_dir"] = out
