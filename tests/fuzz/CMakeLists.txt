@@ -21,7 +21,7 @@ set(S ${ROOT}/src/blastsph)
 # (material library, EOS constants, burn parameters)
 file(GLOB EOS_SOURCES ${S}/materials/eos/*.cpp)
 add_executable(fuzz_deck fuzz_deck.cpp
-  ${S}/io/deck_reader.cpp
+  ${S}/io/deck_reader.cpp ${S}/io/json.cpp
   ${S}/scene/deck_schema.cpp ${S}/scene/material_deck.cpp ${S}/scene/gauge_deck.cpp ${S}/scene/image_deck.cpp
   ${S}/materials/library.cpp ${S}/materials/explosives.cpp ${EOS_SOURCES}
   ${S}/materials/burn/programmed_burn.cpp ${S}/materials/burn/detonation_sources.cpp
