@@ -6,6 +6,7 @@ import csv
 import math
 import os
 import sys
+from atomic_out import atomic_open, save_figure
 
 
 def peaks(path):
@@ -27,7 +28,7 @@ def main():
         rel[r] = {t: p[t] / mean - 1.0 for t in thetas}
         worst = max(abs(v) for v in rel[r].values())
         print(f"{r}: p_mean = {mean / 1e6:.3f} MPa, max |p/p_mean - 1| = {worst:.2%}")
-    with open(os.path.join(out, "axis_isotropy.csv"), "w", encoding="utf-8") as f:
+    with atomic_open(os.path.join(out, "axis_isotropy.csv"), "w", encoding="utf-8") as f:
         f.write("theta_deg," + ",".join(f"{r}_peak_Pa,{r}_rel" for r in runs) + "\n")
         for t in thetas:
             f.write(f"{t:g}," + ",".join(f"{data[r][t]:.6e},{rel[r][t]:.6e}" for r in runs) + "\n")
@@ -55,7 +56,7 @@ def main():
     ax.set_rlabel_position(90)
     ax.set_title("peak pressure at R = 0.5 m: p/p_mean - 1 [%]")
     ax.legend(loc="lower left")
-    fig.savefig(os.path.join(out, "axis_isotropy.png"), dpi=100)
+    save_figure(fig, os.path.join(out, "axis_isotropy.png"), dpi=100)
 
 
 if __name__ == "__main__":

@@ -22,6 +22,7 @@ import csv
 import math
 import os
 import sys
+from atomic_out import atomic_open, save_figure
 
 
 def read_front(run):
@@ -70,7 +71,7 @@ def main():
         print(f"{t * 1e6:8.3f} {xa * 1e3:12.3f} {xb * 1e3:12.3f} {100 * d:+11.2f} %")
     print(f"largest |{lb}/{la} - 1| = {100 * worst:.2f} % (first-arrival records)")
     if a.csv:
-        with open(a.csv, "w", encoding="utf-8") as f:
+        with atomic_open(a.csv, "w", encoding="utf-8") as f:
             f.write(f"time_s,{la}_front_m,{lb}_front_m,rel_diff\n")
             for t, xa, xb, d in rows:
                 f.write(f"{t:.6e},{xa:.6e},{xb:.6e},{d:.6e}\n")
@@ -87,7 +88,7 @@ def main():
             ax.grid(True, alpha=0.3)
             ax.legend()
             fig.tight_layout()
-            fig.savefig(a.png, dpi=100)
+            save_figure(fig, a.png, dpi=100)
         except ImportError as e:
             print(f"warning: no plot ({e})")
     sys.exit(1 if bad else 0)

@@ -29,6 +29,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from vtu_read import read_vtu  # noqa: E402
+from atomic_out import atomic_open, save_figure
 
 
 def read_snapshot(path):
@@ -74,7 +75,7 @@ def main():
     s = (x[ipk] - x) / dx0
     sel = (s > -6) & (s < 30)
     prefix = a.out or os.path.join(a.run_dir, "front_structure")
-    with open(prefix + ".csv", "w", newline="") as f:
+    with atomic_open(prefix + ".csv", "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["behind_peak_dx0", "pressure", "V", "burn_fraction", "viscous_pressure",
                     "burnout_V", "burnout_pressure", "burnout_term"])
@@ -103,7 +104,7 @@ def main():
     ax[1].legend(fontsize=8)
     ax[1].invert_xaxis()
     fig.tight_layout()
-    fig.savefig(prefix + ".png", dpi=110)
+    save_figure(fig, prefix + ".png", dpi=110)
     print(f"front_structure: {prefix}.csv, {prefix}.png (t = {t * 1e6:.2f} us, peak {p[ipk] / 1e9:.3f} GPa "
           f"at V = {rho0 / rho[ipk]:.4f})")
 

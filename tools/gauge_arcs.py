@@ -51,6 +51,7 @@ import re
 import sys
 
 import numpy as np
+from atomic_out import atomic_open, save_figure
 
 GAUGE = re.compile(r"^R([0-9.]+)_theta([0-9.]+)$")
 COLE_THETA_K = 92.5e-6   # s / kg^(1/3), Cole (1948) via blastsph cole (theta_alt)
@@ -220,7 +221,7 @@ def main():
             I0[key] = ref[key]["impulse"] if a.ref_mode == "angle" else im
 
     csv_path = os.path.join(a.out, f"{a.prefix}_{a.date}.csv")
-    with open(csv_path, "w", encoding="utf-8") as f:
+    with atomic_open(csv_path, "w", encoding="utf-8") as f:
         f.write("run,R_over_r,R_m,theta_deg,arrival_s,peak_Pa,window_s,impulse_Pa_s,"
                 "ref_peak_Pa,ref_impulse_Pa_s,p_rel,I_rel,window_complete,first_zero_s,peak_time_s,record_max_Pa\n")
         for name in [a.ref] + a.runs:
@@ -290,7 +291,7 @@ def main():
         fig.legend(handles, names, loc="lower center", ncol=min(len(names), 4), fontsize=9)
         fig.tight_layout(rect=(0, 0.06, 1, 0.87))
         png = os.path.join(a.out, f"{a.prefix}_R{k:g}_{a.date}.png")
-        fig.savefig(png, dpi=100)
+        save_figure(fig, png, dpi=100)
         plt.close(fig)
         print(f"wrote {png}")
 
@@ -301,7 +302,7 @@ def main():
         cols = [(name, th) for th in a.history_theta for name in hr]
         # on a uniform 1 us grid (linear between the steps), to the shortest run's end
         t = np.arange(0.0, min(runs[name]["t_end"] for name in hr) + 1e-12, 1e-6)
-        with open(base + ".csv", "w", encoding="utf-8") as f:
+        with atomic_open(base + ".csv", "w", encoding="utf-8") as f:
             f.write("time_s," + ",".join(f"{name}_theta{th:g}_Pa" for name, th in cols) + "\n")
             series = [np.interp(t, runs[name]["t"], runs[name]["p"][(kh, th)]) for name, th in cols]
             for i in range(len(t)):
@@ -328,7 +329,7 @@ def main():
         ax.set_title(f"{a.title.rstrip(': ')}\npressure at R = {kh:g} r = {radius_m[kh]:.3f} m "
                      f"(impulse window {1e6 * T:.0f} us from each arrival)", fontsize=10)
         fig.tight_layout()
-        fig.savefig(base + ".png", dpi=100)
+        save_figure(fig, base + ".png", dpi=100)
         plt.close(fig)
         print(f"wrote {base}.csv, {base}.png")
 

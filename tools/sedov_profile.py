@@ -36,6 +36,7 @@ import sys
 import numpy as np
 import vtk
 from vtk.util.numpy_support import vtk_to_numpy
+from atomic_out import atomic_open, save_figure
 
 
 def read_vtu(path):
@@ -213,8 +214,9 @@ def main():
             if 0.7 * R < rc[i] < 1.15 * R:
                 print(f"  r={rc[i]:.4f} n={cnt[i]:6d} rho_bin={rb[i]:.4f} rho_exact={exb[i]:.4f}")
     if a.csv:
-        np.savetxt(a.csv, np.column_stack([rc, cnt, rb, exb]), delimiter=",",
-                   header="r,count,rho_bin,rho_exact", comments="")
+        with atomic_open(a.csv, "w") as f:
+            np.savetxt(f, np.column_stack([rc, cnt, rb, exb]), delimiter=",",
+                       header="r,count,rho_bin,rho_exact", comments="")
     if a.png:
         import matplotlib
         matplotlib.use("Agg")
@@ -229,7 +231,7 @@ def main():
         ax.set_ylabel("density [kg/m^3]")
         ax.legend()
         fig.tight_layout()
-        fig.savefig(a.png, dpi=120)
+        save_figure(fig, a.png, dpi=120)
     return 0
 
 

@@ -19,6 +19,7 @@ import glob
 import os
 import re
 import sys
+from atomic_out import atomic_open, save_figure
 
 
 def read_params(path):
@@ -59,7 +60,7 @@ def main():
     if not rows:
         sys.exit(f"{out}: no run with detonation_params.csv")
     cols = list(rows[0].keys())
-    with open(os.path.join(out, "study.csv"), "w", encoding="utf-8") as f:
+    with atomic_open(os.path.join(out, "study.csv"), "w", encoding="utf-8") as f:
         w = csv.DictWriter(f, fieldnames=cols)
         w.writeheader()
         w.writerows(rows)
@@ -75,7 +76,7 @@ def main():
         v, ref = r[k], r[k + "_jwl"]
         return "-" if v != v else f"{v * s:.4g} ({v / ref - 1:+.1%})"
 
-    with open(os.path.join(out, "study.md"), "w", encoding="utf-8") as f:
+    with atomic_open(os.path.join(out, "study.md"), "w", encoding="utf-8") as f:
         f.write("| variant | dx [mm] | " + " | ".join(f"{k} [{u}]" for k, (s, u) in scale.items())
                 + " | L1(p)/P_CJ vs Taylor wave |\n")
         f.write("|---|---|" + "---:|" * (len(scale) + 1) + "\n")
@@ -89,7 +90,7 @@ def main():
                 "behind the front, evaluated at it; Rayleigh: rho0 D u_f, rho0/(1 - u_f/D), 1 - u_f/D with the "
                 "extrapolated front velocity u_f. L1: pressure behind the front (r < R_f - 3 h) against the "
                 "Taylor-wave similarity solution, divided by P_CJ.\n")
-    with open(os.path.join(out, "l1_order.md"), "w", encoding="utf-8") as f:
+    with atomic_open(os.path.join(out, "l1_order.md"), "w", encoding="utf-8") as f:
         f.write("| variant | dx [mm] | L1(p)/P_CJ | order vs the next coarser dx |\n|---|---:|---:|---:|\n")
         import math
         for variant in sorted({r["variant"] for r in rows}):
@@ -112,7 +113,7 @@ def main():
         sel = np.abs(x[:, 1]) < 0.75 * dx * 1e-3
         o = np.argsort(x[sel, 0])
         prof.append((variant, dx, x[sel, 0][o], a["density"][sel][o], a["pressure"][sel][o]))
-    with open(os.path.join(out, "profiles_4.3us.csv"), "w", encoding="utf-8") as f:
+    with atomic_open(os.path.join(out, "profiles_4.3us.csv"), "w", encoding="utf-8") as f:
         f.write("variant,dx_mm,r,density,pressure\n")
         for variant, dx, r, rho, p in prof:
             for k in range(len(r)):
@@ -120,7 +121,7 @@ def main():
     finest = min((r for r in runs if r[0] == "variable"), key=lambda r: r[1], default=None)
     if finest:
         x, a = read_vtu(os.path.join(finest[2], "particles", "00000.vtu"))
-        with open(os.path.join(out, "mass_per_radian.csv"), "w", encoding="utf-8") as f:
+        with atomic_open(os.path.join(out, "mass_per_radian.csv"), "w", encoding="utf-8") as f:
             f.write("r,z,mass_per_radian\n")
             for k in range(len(x)):
                 f.write(f"{x[k, 0]:.6e},{x[k, 1]:.6e},{a['mass'][k] / (2 * np.pi):.6e}\n")
@@ -139,7 +140,7 @@ def main():
     ax[1].set_xlabel("r [mm] (z = 0)")
     ax[0].legend(fontsize=7)
     ax[0].set_title("1 kg TNT sphere, RZ, t = 4.3 us")
-    fig.savefig(os.path.join(out, "profiles_4.3us.png"), dpi=100)
+    save_figure(fig, os.path.join(out, "profiles_4.3us.png"), dpi=100)
     if finest:
         with open(os.path.join(finest[2], "gauges.csv"), encoding="utf-8") as f:
             rd = list(csv.reader(f))
@@ -151,7 +152,7 @@ def main():
         ax.set_ylabel("p [GPa]")
         ax.legend()
         ax.set_title(f"gauges along z = 0, variable h, dx = {finest[1]:g} mm")
-        fig.savefig(os.path.join(out, "gauges.png"), dpi=100)
+        save_figure(fig, os.path.join(out, "gauges.png"), dpi=100)
 
 
 if __name__ == "__main__":

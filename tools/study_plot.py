@@ -22,6 +22,7 @@ import sys
 sys.dont_write_bytecode = True  # no __pycache__ in the tools folder
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from plot_csv import read_columns  # noqa: E402  (header, {column: floats})
+from atomic_out import save_figure
 
 
 def designs(plt, args, cols):
@@ -134,7 +135,7 @@ def main():
         return 2
     fig.tight_layout()
     try:
-        fig.savefig(args.png, dpi=110)
+        save_figure(fig, args.png, dpi=110)
     except OSError as e:
         print(f"study_plot.py: cannot write {args.png}: {e}", file=sys.stderr)
         return 2

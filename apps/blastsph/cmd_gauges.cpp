@@ -8,13 +8,13 @@
 
 #include <cstdio>
 #include <exception>
-#include <fstream>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "blastsph/analysis/gauge_cole.hpp"
+#include "blastsph/io/json.hpp"
 #include "blastsph/io/plot.hpp"
 #include "commands.hpp"
 
@@ -71,11 +71,7 @@ int run_gauges(const GaugesArgs& a) {
                    r.name, r.R, r.cole.x, constants->x_min, constants->x_max);
     an::write_cole_csv(dir / "gauges_cole.csv", rows);
     const std::string md = an::cole_markdown(rows, charge, *constants);
-    {
-      std::ofstream f(dir / "gauges_cole.md");
-      f << md;
-      if (!f) return fail((dir / "gauges_cole.md").string() + ": cannot write", 1);
-    }
+    io::write_text_atomic(dir / "gauges_cole.md", md);
     if (!a.no_plot) {
       std::filesystem::create_directories(dir / "gauges_cole");
       for (std::size_t g = 0; g < rows.size(); ++g) {

@@ -11,6 +11,7 @@
 
 #include "blastsph/analysis/csv_columns.hpp"
 #include "blastsph/analysis/json_reader.hpp"
+#include "blastsph/io/json.hpp"
 
 namespace blastsph::analysis {
 
@@ -176,7 +177,7 @@ std::vector<GaugeCole> compare_with_cole(const std::vector<GaugeRecord>& gauges,
 }
 
 void write_cole_csv(const std::filesystem::path& file, const std::vector<GaugeCole>& rows) {
-  std::ofstream f(file);
+  std::ostringstream f;
   f << "gauge,R,x,in_range,peak,cole_peak,t_arrival,t_half,t_peak,theta_fit,theta_e,t_zero,cole_theta,cole_theta_alt,"
        "impulse,cole_impulse,energy_flux,cole_energy_flux,window_end,window_limit,n_theta\n";
   f.precision(10);
@@ -188,7 +189,7 @@ void write_cole_csv(const std::filesystem::path& file, const std::vector<GaugeCo
       << ',' << m.energy_flux << ',' << r.cole.energy << ',' << m.t_window_end << ','
       << window_limit_name(m.limit) << ',' << m.n_theta << '\n';
   }
-  if (!f) throw InputError(file.string() + ": cannot write");
+  io::write_text_atomic(file, f.str());
 }
 
 std::string cole_markdown(const std::vector<GaugeCole>& rows, const RunCharge& charge,
@@ -224,14 +225,14 @@ std::string cole_markdown(const std::vector<GaugeCole>& rows, const RunCharge& c
 }
 
 void write_cole_curve_csv(const std::filesystem::path& file, const GaugeRecord& g, const GaugeCole& row) {
-  std::ofstream f(file);
+  std::ostringstream f;
   f << "t_ms,run_MPa,cole_MPa\n";
   f.precision(8);
   for (std::size_t i = 0; i < g.t.size(); ++i) {
     const double cole = theory::cole_exponential_pressure(row.cole.P_max, row.cole.theta, row.measured.t_half, g.t[i]);
     f << g.t[i] * 1e3 << ',' << (g.p[i] - row.measured.p_ambient) * 1e-6 << ',' << cole * 1e-6 << '\n';
   }
-  if (!f) throw InputError(file.string() + ": cannot write");
+  io::write_text_atomic(file, f.str());
 }
 
 }  // namespace blastsph::analysis

@@ -11,7 +11,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
-#include <fstream>
+#include <iterator>
 #include <set>
 #include <string>
 #include <type_traits>
@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "blastsph/core/particles.hpp"
+#include "blastsph/io/json.hpp"
 #include "blastsph/io/plot.hpp"
 #include "blastsph/io/snapshot.hpp"
 #include "blastsph/scene/run_spec.hpp"
@@ -126,8 +127,9 @@ class ImageWriter {
     const std::vector<double> val = values(im.field, P);
     const bool three = spec_.geometry == "3d";
     {
-      std::ofstream f(csv);
-      f << "x,y,value,spacing\n";
+      // written under a temporary name and renamed (docs/deck.md 13); a write
+      // failure stops the run like any other record's
+      std::string f = "x,y,value,spacing\n";
       for (std::size_t i = 0; i < P.size(); ++i) {
         if (!P.active[i]) continue;
         const double dx = P.h[i] / spec_.numerics.h_factor;  // local spacing
@@ -137,8 +139,9 @@ class ImageWriter {
           if (std::abs(P.x[i][1]) > dx) continue;  // within one spacing of y = 0
           y = P.x[i][2];
         }
-        f << fmt::format("{:.17g},{:.17g},{:.17g},{:.17g}\n", x, y, val[i], dx);
+        fmt::format_to(std::back_inserter(f), "{:.17g},{:.17g},{:.17g},{:.17g}\n", x, y, val[i], dx);
       }
+      io::write_text_atomic(csv, f);
     }
     const std::string unit = image_field_unit(im.field, spec_.geometry);
     std::string title = fmt::format("{}, t = {}", im.field, image_time_label(t));
