@@ -12,7 +12,11 @@
       (a smooth function of the left sound speed) is predicted (CoP > 0.9)
       and grows with the left pressure; surfaces/*.png are written;
   (e) --design K reruns design K alone, --collect runs nothing, a changed
-      plan and a non-empty folder that is not a study folder are refused.
+      plan and a non-empty folder that is not a study folder are refused;
+  (f) a parameter whose levels are decks (docs/study.md 5.1): each design
+      runs its level's deck with the other parameter substituted at that
+      deck's own line, and gauges.NAME.COLUMN responses equal the design's
+      gauge_summary.csv.
 
     /usr/bin/python3 tests/cases/test_study.py PATH_TO_BLASTSPH SOURCE_DIR
 """
@@ -166,6 +170,70 @@ def kill_after_two(exe, chk, tmp, deck, out):
     return done
 
 
+GAUGE = """
+[[gauges]]
+name = "g.right"
+position = [0.01]
+"""
+
+VARIANT_STUDY = """\
+responses = ["gauges.g.right.peak_pressure", "gauges.g.right.arrival_time", "steps"]
+metamodels = ["linear"]
+
+[[parameters]]
+name = "variant"
+values = [0.0, 1.0]
+decks = ["a.toml", "b.toml"]
+
+[[parameters]]
+name = "p_left"
+key = "shapes[0].pressure"
+values = [1.0, 2.0]
+
+[sampler]
+type = "grid"
+"""
+
+
+def check_variant_decks(exe, chk, tmp):
+    d = os.path.join(tmp, "variants")
+    os.makedirs(d)
+    a = lib.sod_deck() + GAUGE
+    b = ("# variant b: two more lines,\n# so its keys sit lower\n"
+         + a.replace('title = "tiny sod"', 'title = "tiny sod b"').replace("pressure = 0.1", "pressure = 0.05"))
+    lib.write(os.path.join(d, "a.toml"), a)
+    lib.write(os.path.join(d, "b.toml"), b)
+    deck = lib.write(os.path.join(d, "study.toml"), VARIANT_STUDY)
+    out = os.path.join(d, "out")
+    p = lib.run(exe, ["study", deck, "-o", out], cwd=d)
+    chk.check(p.returncode == 0, f"variant study: {lib.describe(p)}")
+    if p.returncode != 0:
+        return
+    header, rows = lib.read_csv(os.path.join(out, "responses.csv"))
+    chk.check(len(rows) == 4, f"variant study: {len(rows)} rows in responses.csv")
+    peaks = {}
+    for r in rows:
+        k = int(r[0])
+        with open(os.path.join(out, "decks", f"{k:04d}.toml"), encoding="utf-8") as f:
+            text = f.read()
+        deck_k = tomllib.loads(text)
+        want_title = "tiny sod b" if r[1] == 1.0 else "tiny sod"
+        chk.check(deck_k["title"] == want_title and deck_k["shapes"][0]["pressure"] == r[2]
+                  and deck_k["shapes"][1]["pressure"] == (0.05 if r[1] == 1.0 else 0.1),
+                  f"design {k}: deck {deck_k['title']!r}, p_left {deck_k['shapes'][0]['pressure']} for row {r}")
+        with open(os.path.join(out, "designs", f"{k:04d}", "gauge_summary.csv"), encoding="utf-8") as f:
+            g = [line.strip().split(",") for line in f][1:]  # gauge,x,peak_pressure,peak_time,arrival_time,impulse
+        row = [x for x in g if x[0] == "g.right"]
+        chk.check(len(row) == 1, f"design {k}: gauge_summary.csv rows {g}")
+        if row:
+            chk.check(abs(float(row[0][2]) - r[3]) <= 1e-9 * abs(r[3]) and
+                      abs(float(row[0][4]) - r[4]) <= 1e-9 * abs(r[4]),
+                      f"design {k}: responses {r[3:5]} against gauge_summary.csv {row[0]}")
+        peaks[(r[1], r[2])] = r[3]
+    # the decks differ: the right state b has half the pressure ahead of the gauge's shock
+    chk.check(all(peaks[(0.0, pl)] != peaks[(1.0, pl)] for pl in (1.0, 2.0)), f"variant peaks {peaks}")
+
+
 def main():
     exe, _ = lib.parse_args()
     chk = lib.Checker("test_study")
@@ -174,6 +242,7 @@ def main():
         deck = lib.write(os.path.join(tmp, "study.toml"), STUDY)
         out = os.path.join(tmp, "out")
         check_errors(exe, chk, tmp)
+        check_variant_decks(exe, chk, tmp)
         plan = check_plan(exe, chk, tmp, deck, out)
 
         done = kill_after_two(exe, chk, tmp, deck, out)

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "blastsph/io/deck_reader.hpp"
+#include "blastsph/study/gauge_responses.hpp"
 #include "blastsph/study/study_deck.hpp"
 
 namespace bs = blastsph::study;
@@ -186,4 +187,94 @@ extra = [[45.0, 90.0]]
     EXPECT_NEAR(a[0] * a[0] + a[1] * a[1] + a[2] * a[2], 1.0, 1e-14);
     EXPECT_NEAR(std::acos(a[2]) * 180.0 / M_PI, row[0], 1e-9);  // the zenith is the angle from +z
   }
+}
+
+// A parameter whose levels are whole decks (docs/study.md 5.1): each design
+// runs the deck of its level, with the other parameters' keys found in every
+// one of them (at different lines here).
+TEST(StudyDeck, ParameterLevelsThatAreDecks) {
+  TempDir t;
+  t.write("a.toml", kBase);
+  std::string b = kBase;
+  b.insert(0, "# one more line\n# and another\n");
+  t.write("b.toml", b);
+  const std::string study = R"(responses = ["steps", "gauges.R6.47_theta90.peak_pressure"]
+
+[[parameters]]
+name = "variant"
+values = [1.0, 2.0]
+decks = ["a.toml", "b.toml"]
+
+[[parameters]]
+name = "p"
+key = "shapes[0].pressure"
+values = [0.5, 3.0]
+
+[sampler]
+type = "grid"
+)";
+  const bs::StudySpec s = bs::read_study_deck(t.write("study.toml", study));
+  ASSERT_EQ(s.bases.size(), 2u);
+  ASSERT_TRUE(s.variant.has_value());
+  EXPECT_EQ(*s.variant, 0u);
+  EXPECT_EQ(s.bases[1].filename(), "b.toml");
+  ASSERT_EQ(s.spots_of.size(), 2u);
+  EXPECT_EQ(s.spots_of[1][0].line, s.spots_of[0][0].line + 2);
+  const bs::Designs d = bs::plan_designs(s);
+  ASSERT_EQ(d.size(), 4u);
+  EXPECT_EQ(bs::base_index(s, d[0]), 0u);
+  EXPECT_EQ(bs::base_index(s, d[3]), 1u);
+  EXPECT_THROW(bs::base_index(s, {1.5, 0.5}), std::invalid_argument);
+
+  struct Bad {
+    std::string from, to, key, words;
+  };
+  for (const Bad& e : {Bad{"decks = [\"a.toml\", \"b.toml\"]", "decks = [\"a.toml\"]", "parameters[0].decks",
+                           "1 decks for 2 values"},
+                       Bad{"decks = [\"a.toml\", \"b.toml\"]", "decks = [\"a.toml\", \"c.toml\"]",
+                           "parameters[0].decks", "cannot use the base deck"},
+                       Bad{"responses", "base = \"a.toml\"\nresponses", "base", "not both"},
+                       Bad{"type = \"grid\"", "type = \"monte_carlo\"\ncount = 3", "parameters[0].values",
+                           "need sampler type 'grid'"},
+                       Bad{"peak_pressure\"]", "peak\"]", "responses", "unknown gauge column 'peak'"},
+                       Bad{"type = \"grid\"", "type = \"grid\"\nextra = [[1.5, 0.5]]", "sampler.extra",
+                           "none of its listed values"}}) {
+    std::string text = study;
+    text.replace(text.find(e.from), e.from.size(), e.to);
+    try {
+      bs::read_study_deck(t.write("bad.toml", text));
+      ADD_FAILURE() << "accepted: " << e.to;
+    } catch (const blastsph::io::DeckError& x) {
+      EXPECT_EQ(x.key_path(), e.key) << x.what();
+      EXPECT_NE(std::string(x.what()).find(e.words), std::string::npos) << x.what();
+    }
+  }
+  // b.toml lacks a key a.toml has: refused, naming the deck
+  t.write("b.toml", std::string(kBase).replace(std::string(kBase).find("pressure = 1.0"), 14, "internal_energy = 2.5"));
+  try {
+    bs::read_study_deck(t.write("study.toml", study));
+    ADD_FAILURE() << "accepted a key missing in one deck";
+  } catch (const blastsph::io::DeckError& x) {
+    EXPECT_EQ(x.key_path(), "parameters[1].key") << x.what();
+    EXPECT_NE(std::string(x.what()).find("b.toml"), std::string::npos) << x.what();
+  }
+}
+
+TEST(StudyDeck, GaugeResponsesReadGaugeSummary) {
+  const auto g = bs::gauge_response("gauges.R6.47_theta90.impulse");
+  ASSERT_TRUE(g.has_value());
+  EXPECT_EQ(g->first, "R6.47_theta90");
+  EXPECT_EQ(g->second, "impulse");
+  EXPECT_FALSE(bs::gauge_response("explosive.D").has_value());
+  EXPECT_THROW(bs::gauge_response("gauges.impulse"), std::invalid_argument);
+  TempDir t;
+  const fs::path f = t.write("gauge_summary.csv", "gauge,r,z,peak_pressure,peak_time,arrival_time,impulse\n"
+                                                  "R6.47_theta90,0.55,0,2.5e8,1e-4,9e-5,1234.5\n"
+                                                  "R4_theta0,0,-0.34,3.5e8,2e-4,nan,99\n");
+  const bs::GaugeTable tab = bs::read_gauge_table(f);
+  EXPECT_EQ(tab.value("R6.47_theta90", "impulse"), 1234.5);
+  EXPECT_EQ(tab.value("R4_theta0", "peak_pressure"), 3.5e8);
+  EXPECT_TRUE(std::isnan(*tab.value("R4_theta0", "arrival_time")));
+  EXPECT_FALSE(tab.value("R4_theta10", "impulse").has_value());
+  EXPECT_FALSE(bs::read_gauge_table(t.dir / "none.csv").value("R4_theta0", "impulse").has_value());
 }

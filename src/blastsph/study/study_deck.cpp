@@ -11,6 +11,7 @@
 #include <set>
 
 #include "blastsph/io/deck_reader.hpp"
+#include "blastsph/study/gauge_responses.hpp"
 #include "blastsph/study/metamodel.hpp"
 
 namespace blastsph::study {
@@ -39,32 +40,16 @@ StudySpec read_study_deck(const std::filesystem::path& file) {
   StudySpec s;
   s.file = file;
   s.title = root.get_string_or("title", "");
-  const std::string base = root.get_string("base");
-  s.base = std::filesystem::absolute(file).parent_path() / base;
-  std::unique_ptr<BaseDeck> base_deck;
-  try {
-    base_deck = std::make_unique<BaseDeck>(s.base);
-  } catch (const std::exception& e) {
-    throw root.error("base", fmt::format("cannot use the base deck: {}", e.what()));
-  }
-
-  auto locate = [&](const io::DeckTable& t, const char* key, const std::string& path) {
-    try {
-      return base_deck->locate(path);
-    } catch (const std::invalid_argument& e) {
-      throw t.error(key, fmt::format("{} (base deck {})", e.what(), s.base.string()));
-    }
-  };
   const auto params = root.array_of_tables("parameters");
   if (params.empty()) throw root.error("parameters", "at least one [[parameters]] entry is required");
   std::set<std::string> names;
-  for (const auto& p : params) {
+  for (std::size_t i = 0; i < params.size(); ++i) {
+    const auto& p = params[i];
     Parameter par;
     par.name = p.get_string("name");
     if (!is_column_name(par.name)) throw p.error("name", "must be letters, digits and '_' only (a CSV column)");
     if (!names.insert(par.name).second) throw p.error("name", fmt::format("parameter '{}' given twice", par.name));
     par.key = p.get_string_or("key", "");
-    if (!par.key.empty()) s.spots.push_back(locate(p, "key", par.key));
     if (p.has("values")) {
       par.values = p.get_vec("values");
       if (par.values.empty()) throw p.error("values", "needs at least one value");
@@ -75,8 +60,55 @@ StudySpec read_study_deck(const std::filesystem::path& file) {
       par.range.lo = p.get_double("min");
       par.range.hi = p.get_double("max", io::Range::greater_than(par.range.lo));
     }
+    if (p.has("decks")) {
+      // levels that are whole decks (docs/study.md 5.1)
+      par.decks = p.get_string_vec("decks");
+      if (par.values.empty()) throw p.error("decks", "needs 'values': the number that stands for each deck");
+      if (par.decks.size() != par.values.size())
+        throw p.error("decks", fmt::format("{} decks for {} values: give one deck per value", par.decks.size(),
+                                           par.values.size()));
+      if (!par.key.empty()) throw p.error("key", "a parameter with 'decks' substitutes no key: remove 'key'");
+      if (std::set<double>(par.values.begin(), par.values.end()).size() != par.values.size())
+        throw p.error("values", "the values of a parameter with 'decks' must differ (each names one deck)");
+      if (s.variant) throw p.error("decks", "only one parameter may list decks");
+      s.variant = i;
+    }
     s.parameters.push_back(std::move(par));
   }
+
+  // the base decks: `base`, or the decks of the variant parameter
+  const std::filesystem::path folder = std::filesystem::absolute(file).parent_path();
+  std::vector<std::pair<std::string, const io::DeckTable*>> base_names;  // as written, and where
+  if (s.variant) {
+    if (root.has("base"))
+      throw root.error("base", fmt::format("give either 'base' or the decks of parameter '{}', not both",
+                                           s.parameters[*s.variant].name));
+    for (const auto& d : s.parameters[*s.variant].decks) base_names.emplace_back(d, &params[*s.variant]);
+  } else {
+    base_names.emplace_back(root.get_string("base"), &root);
+  }
+  std::vector<std::unique_ptr<BaseDeck>> base_decks;
+  for (const auto& [name, where] : base_names) {
+    s.bases.push_back(folder / name);
+    try {
+      base_decks.push_back(std::make_unique<BaseDeck>(s.bases.back()));
+    } catch (const std::exception& e) {
+      throw where->error(s.variant ? "decks" : "base", fmt::format("cannot use the base deck: {}", e.what()));
+    }
+  }
+  s.base = s.bases.front();
+  s.spots_of.resize(s.bases.size());
+  auto locate = [&](const io::DeckTable& t, const char* key, const std::string& path) {
+    for (std::size_t b = 0; b < base_decks.size(); ++b) {
+      try {
+        s.spots_of[b].push_back(base_decks[b]->locate(path));
+      } catch (const std::invalid_argument& e) {
+        throw t.error(key, fmt::format("{} (base deck {})", e.what(), s.bases[b].string()));
+      }
+    }
+  };
+  for (std::size_t i = 0; i < s.parameters.size(); ++i)
+    if (!s.parameters[i].key.empty()) locate(params[i], "key", s.parameters[i].key);
 
   const io::DeckTable smp = root.table("sampler");
   SamplerSpec& sm = s.sampler;
@@ -108,21 +140,27 @@ StudySpec read_study_deck(const std::filesystem::path& file) {
       throw params[o.zenith].error("max", "a zenith angle range must lie in [0, 180] degrees");
     o.axis_key = ot->get_string_or("axis", "");
     if (!o.axis_key.empty()) {
-      for (int c = 0; c < 3; ++c) s.spots.push_back(locate(*ot, "axis", fmt::format("{}[{}]", o.axis_key, c)));
-      bool fourth = true;
-      try {
-        base_deck->locate(o.axis_key + "[3]");
-      } catch (const std::invalid_argument&) {
-        fourth = false;
+      for (int c = 0; c < 3; ++c) locate(*ot, "axis", fmt::format("{}[{}]", o.axis_key, c));
+      bool fourth = false;
+      for (const auto& b : base_decks) {
+        try {
+          b->locate(o.axis_key + "[3]");
+          fourth = true;
+        } catch (const std::invalid_argument&) {
+        }
       }
       if (fourth)
         throw ot->error("axis", fmt::format("'{}' must be an array of 3 numbers in the base deck", o.axis_key));
     }
   }
   for (std::size_t i = 0; i < s.parameters.size(); ++i)
-    if (s.parameters[i].key.empty() && (o.axis_key.empty() || (i != o.zenith && i != o.azimuth)))
-      throw params[i].error("key", "required key is missing (only the zenith and azimuth of an [orientation] with "
-                                   "'axis' may go without one)");
+    if (s.parameters[i].key.empty() && s.parameters[i].decks.empty() &&
+        (o.axis_key.empty() || (i != o.zenith && i != o.azimuth)))
+      throw params[i].error("key", "required key is missing (only a parameter with 'decks' and the zenith and "
+                                   "azimuth of an [orientation] with 'axis' may go without one)");
+  if (s.variant && !grid)
+    throw smp.error("type", fmt::format("parameter '{}' lists decks: its levels need sampler type 'grid'",
+                                        s.parameters[*s.variant].name));
   if (sm.type == "fibonacci_cap") {
     if (s.parameters.size() != 2 || !o.given)
       throw smp.error("type", "fibonacci_cap needs exactly two parameters, named as zenith and azimuth in [orientation]");
@@ -143,6 +181,13 @@ StudySpec read_study_deck(const std::filesystem::path& file) {
         if (!x || !std::isfinite(*x)) throw smp.error("extra", "each extra design value must be a finite number");
         d.push_back(*x);
       }
+      if (s.variant) {
+        try {
+          base_index(s, d);
+        } catch (const std::invalid_argument& e) {
+          throw smp.error("extra", e.what());
+        }
+      }
       sm.extra.push_back(std::move(d));
     }
   }
@@ -150,6 +195,13 @@ StudySpec read_study_deck(const std::filesystem::path& file) {
 
   s.responses = root.get_string_vec("responses");
   if (s.responses.empty()) throw root.error("responses", "at least one response (a summary.json key) is required");
+  for (const auto& r : s.responses) {
+    try {
+      gauge_response(r);
+    } catch (const std::invalid_argument& e) {
+      throw root.error("responses", e.what());
+    }
+  }
   s.metamodels = root.get_string_vec_or("metamodels", metamodel_names());
   for (const auto& m : s.metamodels)
     if (std::find(metamodel_names().begin(), metamodel_names().end(), m) == metamodel_names().end())
@@ -158,6 +210,7 @@ StudySpec read_study_deck(const std::filesystem::path& file) {
   s.threads = static_cast<int>(run.get_int_or("threads", 1, io::Range::at_least(1)));
   s.scale = run.get_double_or("scale", 1.0, io::Range::positive());
   deck.check_all();
+  s.spots = s.spots_of.front();
   return s;
 }
 
@@ -173,6 +226,16 @@ std::vector<double> substituted_values(const StudySpec& spec, const std::vector<
     v.push_back(std::cos(phi));
   }
   return v;
+}
+
+std::size_t base_index(const StudySpec& spec, const std::vector<double>& design) {
+  if (!spec.variant) return 0;
+  const Parameter& p = spec.parameters[*spec.variant];
+  const double v = design.at(*spec.variant);
+  for (std::size_t l = 0; l < p.values.size(); ++l)
+    if (std::abs(v - p.values[l]) <= 1e-12 * std::max(1.0, std::abs(p.values[l]))) return l;
+  throw std::invalid_argument(fmt::format("parameter '{}' = {} is none of its listed values (each names a deck)",
+                                          p.name, v));
 }
 
 Designs plan_designs(const StudySpec& spec) {

@@ -7,6 +7,7 @@
 /// file, line, column and key; unknown keys are refused.
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,7 @@ struct Parameter {
   std::string key;             ///< dotted key of the base deck; empty: only through [orientation].axis
   Interval range;              ///< [min, max] (from `values` when listed)
   std::vector<double> values;  ///< listed levels (grid sampler); empty: a range
+  std::vector<std::string> decks;  ///< one base deck per listed level (docs/study.md 5.1); empty: none
 };
 
 /// The sampler table.
@@ -46,10 +48,15 @@ struct OrientationSpec {
 /// A parsed study deck.
 struct StudySpec {
   std::filesystem::path file;       ///< the study deck
-  std::filesystem::path base;       ///< the base deck (absolute)
+  std::filesystem::path base;       ///< the base deck (absolute): bases[0]
   std::string title;
   std::vector<Parameter> parameters;
-  std::vector<ValueSpot> spots;     ///< the substituted values in the base deck (see substituted_values)
+  std::vector<ValueSpot> spots;     ///< the substituted values in the base deck (see substituted_values): spots_of[0]
+  /// The base decks (absolute): `base`, or one per level of the parameter
+  /// `variant` whose levels are decks (docs/study.md 5.1), in its order.
+  std::vector<std::filesystem::path> bases;
+  std::vector<std::vector<ValueSpot>> spots_of;  ///< the spots in each of `bases`
+  std::optional<std::size_t> variant;            ///< the parameter with `decks`, if any
   SamplerSpec sampler;
   OrientationSpec orientation;
   std::vector<std::string> responses;   ///< dotted summary.json paths
@@ -66,6 +73,11 @@ StudySpec read_study_deck(const std::filesystem::path& file);
 /// a key, in order, then the three axis components if [orientation].axis is
 /// given.
 std::vector<double> substituted_values(const StudySpec& spec, const std::vector<double>& design);
+
+/// Which of spec.bases design `design` runs: the level of the `decks`
+/// parameter it has (0 without one). Throws std::invalid_argument for a value
+/// that is none of the listed levels.
+std::size_t base_index(const StudySpec& spec, const std::vector<double>& design);
 
 /// The study's designs: the sampler's points, then the corners and the extra
 /// designs that are not already among them.

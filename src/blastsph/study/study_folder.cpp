@@ -11,6 +11,7 @@
 #include "blastsph/io/csv.hpp"
 #include "blastsph/io/json.hpp"
 #include "blastsph/scene/run_spec.hpp"
+#include "blastsph/study/gauge_responses.hpp"
 
 namespace blastsph::study {
 
@@ -168,15 +169,18 @@ void prepare_folder(const StudySpec& spec, const Designs& designs, const StudyFo
   }
   if (!fs::equivalent(spec.file, folder.root / "study.toml", ec))
     fs::copy_file(spec.file, folder.root / "study.toml", fs::copy_options::overwrite_existing);
-  const BaseDeck base(spec.base);
+  std::vector<BaseDeck> bases;
+  for (const auto& b : spec.bases) bases.emplace_back(b);
   for (std::size_t k = 0; k < designs.size(); ++k) {
+    const std::size_t b = base_index(spec, designs[k]);
+    const std::vector<ValueSpot>& spots = spec.spots_of[b];
     std::string header = fmt::format("# design {} of study {} (base deck {}):", design_label(k),
-                                     spec.file.filename().string(), spec.base.string());
+                                     spec.file.filename().string(), spec.bases[b].string());
     for (std::size_t j = 0; j < designs[k].size(); ++j)
       header += fmt::format(" {} = {}{}", spec.parameters[j].name, designs[k][j], j + 1 < designs[k].size() ? "," : ";");
     const std::vector<double> values = substituted_values(spec, designs[k]);
-    for (std::size_t j = 0; j < values.size(); ++j) header += fmt::format(" {} = {}", spec.spots[j].key, values[j]);
-    io::write_text_atomic(folder.deck(k), header + "\n" + base.substitute(spec.spots, values));
+    for (std::size_t j = 0; j < values.size(); ++j) header += fmt::format(" {} = {}", spots[j].key, values[j]);
+    io::write_text_atomic(folder.deck(k), header + "\n" + bases[b].substitute(spots, values));
   }
   write_derived(spec, designs, folder);
   refresh_tables(spec, designs, folder);
@@ -220,10 +224,19 @@ Collected collect_responses(const StudySpec& spec, const Designs& designs, const
   for (std::size_t k = 0; k < designs.size(); ++k) {
     if (folder.status(k) != DesignStatus::finished) continue;
     const auto j = analysis::load_json_object(folder.run_dir(k) / "summary.json");
+    std::optional<GaugeTable> gauges;
     c.design.push_back(k);
     c.x.push_back(designs[k]);
-    for (std::size_t r = 0; r < spec.responses.size(); ++r)
-      c.responses[r].push_back(json_number(j, spec.responses[r]).value_or(std::numeric_limits<double>::quiet_NaN()));
+    for (std::size_t r = 0; r < spec.responses.size(); ++r) {
+      std::optional<double> y;
+      if (const auto g = gauge_response(spec.responses[r])) {
+        if (!gauges) gauges = read_gauge_table(folder.run_dir(k) / "gauge_summary.csv");
+        y = gauges->value(g->first, g->second);
+      } else {
+        y = json_number(j, spec.responses[r]);
+      }
+      c.responses[r].push_back(y.value_or(std::numeric_limits<double>::quiet_NaN()));
+    }
   }
   return c;
 }
