@@ -72,6 +72,33 @@ TEST(IoCsv, RoundTripIsExact) {
   EXPECT_EQ(slurp(file).substr(0, 19), "time,p_1,p_2,p_3\n0,");
 }
 
+// A whole table appears under its name only at commit(); an exception before
+// it leaves the previous file untouched and no temporary file behind
+// (docs/deck.md 13).
+TEST(IoCsv, TableAppearsWholeOnCommitOnly) {
+  TempDir dir;
+  const fs::path file = dir.path / "arrivals.csv";
+  {
+    blastsph::io::CsvTable t(file, {"distance", "time"});
+    t.row({1.0, 2.0});
+    EXPECT_FALSE(fs::exists(file));
+    t.commit();
+  }
+  EXPECT_EQ(slurp(file), "distance,time\n1,2\n");
+  try {
+    blastsph::io::CsvTable t(file, {"distance", "time"});
+    t.row({3.0, 4.0});
+    t.row({5.0});  // wrong column count: throws before commit
+    t.commit();
+    ADD_FAILURE() << "no exception";
+  } catch (const std::invalid_argument&) {
+  }
+  EXPECT_EQ(slurp(file), "distance,time\n1,2\n");
+  std::size_t entries = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir.path)) ++entries;
+  EXPECT_EQ(entries, 1u);
+}
+
 TEST(IoCsv, NonFiniteValuesRoundTrip) {
   TempDir dir;
   const fs::path file = dir.path / "x.csv";

@@ -250,7 +250,10 @@ type = "grid"
     }
   }
   // b.toml lacks a key a.toml has: refused, naming the deck
-  t.write("b.toml", std::string(kBase).replace(std::string(kBase).find("pressure = 1.0"), 14, "internal_energy = 2.5"));
+  std::string lacking = kBase;
+  const std::string key_line = "pressure = 1.0";
+  lacking.replace(lacking.find(key_line), key_line.size(), "internal_energy = 2.5");
+  t.write("b.toml", lacking);
   try {
     bs::read_study_deck(t.write("study.toml", study));
     ADD_FAILURE() << "accepted a key missing in one deck";

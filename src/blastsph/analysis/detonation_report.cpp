@@ -306,17 +306,17 @@ bool write_outputs(const Result& r, const std::filesystem::path& run_dir, bool p
     std::vector<analysis::ArrivalStation> st = r.stations;
     std::sort(st.begin(), st.end(), [](const auto& p, const auto& q) { return p.time < q.time; });
     const std::size_t stride = std::max<std::size_t>(1, st.size() / 10000);  // at most ~10^4 rows
-    io::CsvWriter w(arr_csv, {"time_us", "distance_mm", "steady_part_mm", "fit_mm"});
+    io::CsvTable w(arr_csv, {"time_us", "distance_mm", "steady_part_mm", "fit_mm"});
     for (std::size_t k = 0; k < st.size(); k += stride) {
       const auto& s = st[k];
       const bool steady = s.distance >= a.x_from && s.distance <= a.x_to;
       w.row({s.time * 1e6, s.distance * 1e3, steady ? s.distance * 1e3 : kNaN, a.front_position(s.time) * 1e3});
     }
-    w.flush();
+    w.commit();
   }
   const auto fit_csv = run_dir / "front_fit.csv";
   {
-    io::CsvWriter w(fit_csv, {"time_us", "front_position_mm", "steady_part_mm", "fit_mm"});
+    io::CsvTable w(fit_csv, {"time_us", "front_position_mm", "steady_part_mm", "fit_mm"});
     const Measured& m = r.measured;
     for (const auto& s : r.rows) {
       if (!std::isfinite(s.time) || !std::isfinite(s.front_position)) continue;
@@ -324,7 +324,7 @@ bool write_outputs(const Result& r, const std::filesystem::path& run_dir, bool p
       w.row({s.time * 1e6, s.front_position * 1e3, steady ? s.front_position * 1e3 : kNaN,
              (m.intercept + m.D * s.time) * 1e3});
     }
-    w.flush();
+    w.commit();
   }
   // one profile and its fit
   const ProfileResult& p = r.profile;
@@ -337,7 +337,7 @@ bool write_outputs(const Result& r, const std::filesystem::path& run_dir, bool p
       if (s.time == e->time) snap = &s;
   }
   if (e && snap) {
-    io::CsvWriter w(prof_csv, {"distance_mm", "pressure_GPa", "fit_window_GPa", "fit_GPa"});
+    io::CsvTable w(prof_csv, {"distance_mm", "pressure_GPa", "fit_window_GPa", "fit_GPa"});
     bool front_written = false;
     const double r_from = std::max(0.0, e->R_f * (1.0 - 2.0 * e->s_to));  // the fit window and as much again
     for (const analysis::ProfileBin& b : snap->bins) {
@@ -354,7 +354,7 @@ bool write_outputs(const Result& r, const std::filesystem::path& run_dir, bool p
              on_curve ? e->pressure.at(p.form, s) * 1e-9 : kNaN});
     }
     if (!front_written) w.row({e->R_f * 1e3, kNaN, kNaN, e->pressure.front_value() * 1e-9});
-    w.flush();
+    w.commit();
   }
   if (!plot) return true;
   bool ok = io::plot_csv(arr_csv, run_dir / "arrivals.png", "time_us", {"fit_mm", "distance_mm", "steady_part_mm"},

@@ -281,9 +281,9 @@ class FrontRecorder {
       if (st_[id].detonator >= 0 && std::isfinite(st_[id].arrival)) order.push_back(id);
     std::stable_sort(order.begin(), order.end(),
                      [&](std::size_t a, std::size_t b) { return st_[a].distance < st_[b].distance; });
-    io::CsvWriter w(dir_ / "arrivals.csv", {"distance", "arrival_time", "id"});
+    io::CsvTable w(dir_ / "arrivals.csv", {"distance", "arrival_time", "id"});
     for (std::size_t id : order) w.row({st_[id].distance, st_[id].arrival, static_cast<double>(id)});
-    w.flush();
+    w.commit();
   }
 
  private:

@@ -2,6 +2,8 @@
 /// CSV writing and reading.
 #include "blastsph/io/csv.hpp"
 
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstring>
 
@@ -151,6 +153,29 @@ std::vector<std::vector<double>> read_csv(const std::filesystem::path& file,
   if (!have_header) throw std::runtime_error("no header line in " + file.string());
   if (header) *header = std::move(names);
   return rows;
+}
+
+CsvTable::CsvTable(const std::filesystem::path& file, std::vector<std::string> columns)
+    : file_(file), tmp_(file.string() + fmt::format(".tmp.{}", static_cast<long>(::getpid()))),
+      writer_(std::make_unique<CsvWriter>(tmp_, std::move(columns))) {}
+
+CsvTable::~CsvTable() {
+  if (!writer_) return;
+  writer_.reset();
+  std::error_code ignored;
+  std::filesystem::remove(tmp_, ignored);
+}
+
+void CsvTable::commit() {
+  writer_->flush();
+  writer_.reset();
+  std::error_code ec;
+  std::filesystem::rename(tmp_, file_, ec);
+  if (ec) {
+    std::error_code ignored;
+    std::filesystem::remove(tmp_, ignored);
+    throw std::runtime_error("cannot rename " + tmp_.string() + " to " + file_.string() + ": " + ec.message());
+  }
 }
 
 }  // namespace blastsph::io

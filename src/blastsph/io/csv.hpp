@@ -6,6 +6,7 @@
 /// infinities are written as `nan`, `inf`, `-inf` (read back by strtod and
 /// Python's float()).
 #include <filesystem>
+#include <memory>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -56,6 +57,27 @@ private:
   std::vector<std::string> columns_;
   std::ofstream out_;
   std::size_t rows_ = 0;
+};
+
+/// A whole CSV table (not a time series): CsvWriter's format, written under
+/// a temporary name beside `file` and renamed over it by commit(), so that a
+/// reader never finds half a table (docs/deck.md 13). Destroyed without
+/// commit() (an exception on the way), it removes the temporary file and
+/// leaves `file` as it was.
+class CsvTable {
+ public:
+  CsvTable(const std::filesystem::path& file, std::vector<std::string> columns);
+  CsvTable(const CsvTable&) = delete;
+  CsvTable& operator=(const CsvTable&) = delete;
+  ~CsvTable();
+  void row(const std::vector<double>& values) { writer_->row(values); }
+  /// Flushes, closes and renames onto the final name. Throws
+  /// std::runtime_error (with the path) on failure.
+  void commit();
+
+ private:
+  std::filesystem::path file_, tmp_;
+  std::unique_ptr<CsvWriter> writer_;
 };
 
 /// Reads a CSV file written by CsvWriter (or any numeric CSV with one header

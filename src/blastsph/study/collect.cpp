@@ -101,24 +101,28 @@ void draw_surfaces(const StudySpec& spec, const Collected& c, const std::vector<
     for (std::size_t j = 0; j < d; ++j) probe[j] = 0.5 * (spec.parameters[j].range.lo + spec.parameters[j].range.hi);
     const Interval a = spec.parameters[0].range;
     if (d == 1) {
-      io::CsvWriter w(surface, {"x", "value"});
+      io::CsvTable w(surface, {"x", "value"});
       for (const double v : even_levels(a, 201)) {
         probe[0] = v;
         w.row({v, model->predict(probe)});
       }
-      io::CsvWriter p(points, {"x", "value"});
+      w.commit();
+      io::CsvTable p(points, {"x", "value"});
       for (std::size_t i = 0; i < x.size(); ++i) p.row({x[i][0], y[i]});
+      p.commit();
     } else {
       const Interval b = spec.parameters[1].range;
-      io::CsvWriter w(surface, {"x", "y", "value"});
+      io::CsvTable w(surface, {"x", "y", "value"});
       for (const double u : even_levels(a, 41))
         for (const double v : even_levels(b, 41)) {
           probe[0] = u;
           probe[1] = v;
           w.row({u, v, model->predict(probe)});
         }
-      io::CsvWriter p(points, {"x", "y", "value"});
+      w.commit();
+      io::CsvTable p(points, {"x", "y", "value"});
       for (std::size_t i = 0; i < x.size(); ++i) p.row({x[i][0], x[i][1], y[i]});
+      p.commit();
     }
     std::string title = fmt::format("{}: {} metamodel (CoP {:.3f}); {} designs{}", spec.responses[r],
                                     best->metamodel, best->cop, x.size(), d > 1 ? " (white dots)" : "");
@@ -140,7 +144,7 @@ void draw_designs(const StudySpec& spec, const Designs& designs, const StudyFold
   const bool cap = spec.sampler.type == "fibonacci_cap";
   const std::size_t d = spec.parameters.size();
   {
-    io::CsvWriter w(csv, {"sampler", "x", "y"});
+    io::CsvTable w(csv, {"sampler", "x", "y"});
     auto put = [&](double sampler, const Designs& ds, std::size_t i, std::size_t j) {
       for (const auto& row : ds) w.row({sampler, row[i], d > 1 ? row[j] : 0.0});
     };
@@ -155,6 +159,7 @@ void draw_designs(const StudySpec& spec, const Designs& designs, const StudyFold
     } else {
       put(0.0, designs, 0, 1);
     }
+    w.commit();
   }
   std::vector<std::pair<std::string, std::string>> o = {
       {"mode", cap ? "sphere" : "designs"}, {"csv", csv.string()}, {"png", (folder.root / "designs.png").string()},

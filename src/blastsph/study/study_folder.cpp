@@ -76,16 +76,11 @@ std::vector<std::string> parameter_columns(const StudySpec& spec) {
   return c;
 }
 
-// CsvWriter into a temporary file beside `file`, renamed over it at the end
 void write_csv_atomic(const fs::path& file, const std::vector<std::string>& columns,
                       const std::vector<std::vector<double>>& rows) {
-  const fs::path tmp = file.string() + ".tmp";
-  {
-    io::CsvWriter w(tmp, columns);
-    for (const auto& r : rows) w.row(r);
-    w.flush();
-  }
-  fs::rename(tmp, file);
+  io::CsvTable w(file, columns);
+  for (const auto& r : rows) w.row(r);
+  w.commit();
 }
 
 // derived.csv: columns of designs.csv that are not parameters but follow
