@@ -5,11 +5,20 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <sstream>
 #include <string>
 
 #include "blastsph/io/csv.hpp"
 
 namespace blastsph::analysis {
+
+std::vector<std::string> split_csv_line(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  std::string f;
+  while (std::getline(ss, f, ',')) out.push_back(f);
+  return out;
+}
 
 std::vector<std::vector<double>> read_table(const std::filesystem::path& file, const std::vector<const char*>& need,
                                             std::vector<std::size_t>& col, const char* hint) {

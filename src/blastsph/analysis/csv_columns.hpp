@@ -3,11 +3,16 @@
 /// Reading a numeric CSV of a run folder by column name (any order, extra
 /// columns ignored), with InputError messages naming the file.
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "blastsph/analysis/input_error.hpp"
 
 namespace blastsph::analysis {
+
+/// The comma-separated fields of one CSV line (no quoting: the files of a
+/// run folder have none).
+std::vector<std::string> split_csv_line(const std::string& line);
 
 /// The rows of `file` and in `col` the indices of the columns `need`, in
 /// order. `hint` completes the "file not found" message. Throws InputError

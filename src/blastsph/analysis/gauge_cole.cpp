@@ -17,14 +17,6 @@ namespace blastsph::analysis {
 
 namespace {
 
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream ss(line);
-  std::string f;
-  while (std::getline(ss, f, ',')) out.push_back(f);
-  return out;
-}
-
 /// gauge_summary.csv: name, position columns (r, z / x[, y[, z]]), then the
 /// numbers; returns name -> position.
 std::vector<std::pair<std::string, std::vector<double>>> read_gauge_positions(const std::filesystem::path& file) {
@@ -32,7 +24,7 @@ std::vector<std::pair<std::string, std::vector<double>>> read_gauge_positions(co
   if (!in) throw InputError(file.string() + ": file not found (written at the end of a run with [[gauges]])");
   std::string line;
   if (!std::getline(in, line)) throw InputError(file.string() + ": empty file");
-  const auto header = split(line);
+  const auto header = split_csv_line(line);
   std::size_t npos = 0;
   while (1 + npos < header.size() && header[1 + npos].size() == 1) ++npos;  // r z / x y z
   if (header.empty() || header[0] != "gauge" || npos == 0)
@@ -42,7 +34,7 @@ std::vector<std::pair<std::string, std::vector<double>>> read_gauge_positions(co
   while (std::getline(in, line)) {
     ++ln;
     if (line.empty()) continue;
-    const auto f = split(line);
+    const auto f = split_csv_line(line);
     if (f.size() < 1 + npos) throw InputError(fmt::format("{}:{}: too few fields", file.string(), ln));
     std::vector<double> x;
     for (std::size_t k = 0; k < npos; ++k) {

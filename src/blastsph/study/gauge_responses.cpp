@@ -2,27 +2,16 @@
 /// `gauges.NAME.COLUMN` study responses (gauge_responses.hpp).
 #include "blastsph/study/gauge_responses.hpp"
 
+#include "blastsph/analysis/csv_columns.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 namespace blastsph::study {
-
-namespace {
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> f;
-  std::stringstream ss(line);
-  std::string x;
-  while (std::getline(ss, x, ',')) f.push_back(x);
-  return f;
-}
-
-}  // namespace
 
 const std::vector<std::string>& gauge_response_columns() {
   static const std::vector<std::string> c = {"peak_pressure", "peak_time", "arrival_time", "impulse"};
@@ -60,9 +49,9 @@ GaugeTable read_gauge_table(const std::filesystem::path& file) {
   std::ifstream in(file);
   std::string line;
   if (!in || !std::getline(in, line)) return t;
-  const std::vector<std::string> header = split(line);
+  const std::vector<std::string> header = analysis::split_csv_line(line);
   while (std::getline(in, line)) {
-    const std::vector<std::string> f = split(line);
+    const std::vector<std::string> f = analysis::split_csv_line(line);
     if (f.empty() || f.size() != header.size()) continue;
     auto& row = t.rows[f[0]];
     for (std::size_t c = 1; c < f.size(); ++c) {
