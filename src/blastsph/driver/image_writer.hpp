@@ -35,13 +35,13 @@ void check_image_fields(const RunSpec& spec, Particles<D>& P) {
   for (const ImageSpec& im : spec.images)
     if (!is_magnitude_field(im.field) && !known.count(im.field))
       throw im.table->error("field", fmt::format("this run has no particle field '{}' (burn fields exist only "
-                                                 "with a burning explosive, rz fields only in rz)",
+                                                 "with a burning explosive, solid fields only with a solid, rz fields only in rz)",
                                                  im.field));
 }
 
 /// Unit of a field as drawn on the colour bar (docs/deck.md section 8).
 inline std::string image_field_unit(const std::string& f, const std::string& geometry) {
-  if (f == "pressure" || f == "burnout_pressure") return "Pa";
+  if (f == "pressure" || f == "burnout_pressure" || f == "von_mises_stress") return "Pa";
   if (f == "density") return "kg/m^3";
   if (f == "internal_energy") return "J/kg";
   if (f == "velocity_magnitude" || f == "sound_speed" || f == "mu_max" || f == "h_rate") return "m/s";
@@ -130,6 +130,7 @@ class ImageWriter {
       f << "x,y,value,spacing\n";
       for (std::size_t i = 0; i < P.size(); ++i) {
         if (!P.active[i]) continue;
+        if (im.material >= 0 && P.mat[i] != im.material) continue;
         const double dx = P.h[i] / spec_.numerics.h_factor;  // local spacing
         double x = P.x[i][0], y = 0.0;
         if constexpr (D >= 2) y = P.x[i][1];
@@ -143,6 +144,7 @@ class ImageWriter {
     const std::string unit = image_field_unit(im.field, spec_.geometry);
     std::string title = fmt::format("{}, t = {}", im.field, image_time_label(t));
     if (three) title += " (particles within one spacing of y = 0)";
+    if (im.material >= 0) title += fmt::format(" ({} only)", spec_.materials[static_cast<std::size_t>(im.material)].name);
     std::vector<std::pair<std::string, std::string>> o = {
         {"geometry", spec_.geometry}, {"field-label", fmt::format("{} [{}]", im.field, unit)},
         {"title", title},             {"units", im.units},

@@ -173,6 +173,12 @@ ShapeSpec parse_shape(const io::DeckTable& t, RunSpec& spec) {
     s.type = ShapeType::sphere;
     s.center = read_point(t, "center", dim);
     s.radius = t.get_double("radius", io::Range::positive());
+    if (t.raw("half") != nullptr) {  // a hemisphere (docs/deck.md 5)
+      s.half = read_point(t, "half", dim);
+      double a = 0.0;
+      for (double c : s.half) a += c * c;
+      if (!(a > 0.0)) throw t.error("half", "must be a non-zero vector (the outward normal of the kept half)");
+    }
     where = "center";
   } else if (type == "cylinder_charge") {
     parse_cylinder_charge(t, spec, s);

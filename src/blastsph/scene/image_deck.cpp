@@ -20,7 +20,7 @@ const std::vector<std::string>& image_fields() {
       "pressure", "density", "internal_energy", "velocity_magnitude", "acceleration_magnitude",
       "sound_speed", "h", "mass", "dx0", "material", "id", "density_rate", "energy_rate", "h_rate",
       "mu_max", "burn_fraction", "lighting_time", "burnout_V", "burnout_pressure", "burnout_term",
-      "mass_per_radian", "hoop_strain_rate"};
+      "mass_per_radian", "hoop_strain_rate", "von_mises_stress", "plastic_strain", "failed"};
   return f;
 }
 
@@ -120,6 +120,7 @@ void parse_images(const io::DeckTable& root, RunSpec& spec) {
     read_region(t, spec.dim == 1 ? 1 : 2, im);
     im.units = t.get_choice("units", {"mm", "m"}, "mm");
     im.name = t.get_string_or("name", im.field);
+    if (const auto m = t.find_string("material")) im.material = material_by_name(t, "material", spec, *m);
     if (im.name.empty() || im.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
                                                       "0123456789_-.") != std::string::npos)
       throw t.error("name", "a file stem of letters, digits, '_', '-' and '.' only");

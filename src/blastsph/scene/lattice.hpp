@@ -33,9 +33,12 @@ bool inside_shape(const ShapeSpec& s, const Vec<D>& x) {
         if (x[k] < s.min[k] || x[k] > s.max[k]) return false;
       return true;
     case ShapeType::sphere: {
-      double r2 = 0.0;
+      double r2 = 0.0, side = 0.0;
       for (int k = 0; k < D; ++k) r2 += (x[k] - s.center[k]) * (x[k] - s.center[k]);
-      return r2 <= s.radius * s.radius;
+      // `half` (docs/deck.md 5): a hemisphere, the side (x - c) . n >= 0
+      if (!s.half.empty())
+        for (int k = 0; k < D; ++k) side += (x[k] - s.center[k]) * s.half[static_cast<std::size_t>(k)];
+      return r2 <= s.radius * s.radius && side >= 0.0;
     }
     case ShapeType::cylinder: {
       double ax = 0.0, r2 = 0.0;

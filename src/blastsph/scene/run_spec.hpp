@@ -33,6 +33,7 @@ struct ShapeSpec {
   std::vector<double> center;         // sphere, cylinder
   std::vector<double> axis;           // cylinder (unit)
   double radius = 0.0, length = 0.0;  // sphere, cylinder
+  std::vector<double> half;           // sphere: keep (x - center) . half >= 0 only (empty: whole)
   double spacing = 0.0;               // lattice spacing after --scale
   double density = 0.0;
   std::optional<double> pressure, internal_energy;
@@ -103,6 +104,7 @@ struct ImageSpec {
   std::vector<double> region_min, region_max;  ///< in the drawn plane [m] (1 number each in 1d)
   std::string units = "mm";          ///< "mm" or "m" for the axes
   std::string name;                  ///< file stem: images/<name>_<k>.png
+  int material = -1;                 ///< draw only this deck material (-1: all)
   std::optional<io::DeckTable> table;  ///< for errors found when the particles exist
 };
 

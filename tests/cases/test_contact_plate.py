@@ -1,0 +1,87 @@
+#!/usr/bin/python3
+"""Coarse underwater contact explosion on a steel plate (issue 10;
+cases/contact-plate, docs/theory/solids.md 14): the shipped deck
+2to1-point-bottom.toml (water + TNT + steel_4340 with erosion, rz area
+form) at --scale 0.5 (dx = 6 mm, 4 particles through the plate), with the
+water hemisphere cut to 0.3 m and the run to 0.1 ms, on one thread; then
+tools/contact_plate.py on the run folder:
+
+- the run finishes (exit 0, status "finished") with |energy error| < 2 %
+  (issue 10's bound; the reason for it is in cases/contact-plate/README.md);
+- at every snapshot no water particle lies inside the plate's current
+  region (column `water_in_plate` of contact_plate.csv is 0);
+- the plate was loaded: its deflection at R = 0.116 m at the end is > 0
+  and some plate particles failed at eps_fail (else the counts above would
+  pass for a charge that never went off);
+- the counter counts: a water particle put at the plate's mid-plane of a
+  snapshot is counted as 1 (the check above is able to fail).
+
+    /usr/bin/python3 tests/cases/test_contact_plate.py PATH_TO_BLASTSPH SOURCE_DIR
+"""
+import os
+import subprocess
+import sys
+
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import blastsph_testlib as lib  # noqa: E402
+
+
+def main():
+    exe, src = lib.parse_args()
+    chk = lib.Checker("contact_plate")
+    with open(os.path.join(src, "cases", "contact-plate", "2to1-point-bottom.toml"), encoding="utf-8") as f:
+        text = f.read()
+    text = text.split("[[images]]")[0]
+    for old, new in (("radius = 0.5\n", "radius = 0.3\n"), ("t_end = 0.00024", "t_end = 1.0e-4"),
+                     ("min = [0.0, -0.5]", "min = [0.0, -0.3]"), ("max = [0.85, 0.55]", "max = [0.85, 0.35]")):
+        if not chk.check(old in text, f"deck lacks {old!r}"):
+            chk.finish()
+        text = text.replace(old, new, 1)
+    tool = os.path.join(src, "tools", "contact_plate.py")
+    with lib.tempdir("contactplate") as tmp:
+        deck = lib.write(os.path.join(tmp, "plate.toml"), text)
+        out = os.path.join(tmp, "run")
+        proc = lib.run(exe, ["run", deck, "-o", out, "-q", "--threads", 1, "--scale", 0.5], timeout=900)
+        if not chk.check(proc.returncode == 0, f"run failed: {lib.describe(proc)}"):
+            chk.finish()
+        summary = lib.read_json(os.path.join(out, "summary.json"))
+        chk.check(summary.get("status") == "finished", f"status {summary.get('status')}")
+        err = summary.get("energy_error", 1.0)
+        print(f"energy error {err:+.3e}, failed plate particles {summary.get('failed_particles')}, "
+              f"{summary.get('particles')} particles, {summary.get('wall_seconds')} s")
+        chk.check(abs(err) < 0.02, f"energy error {err} (bound 2 %)")
+        p = subprocess.run([sys.executable, tool, out], capture_output=True, text=True, timeout=300)
+        if not chk.check(p.returncode == 0, f"contact_plate.py failed: {p.stderr.strip()}"):
+            chk.finish()
+        header, rows = lib.read_csv(os.path.join(out, "contact_plate.csv"))
+        col = {h: k for k, h in enumerate(header)}
+        for r in rows:
+            chk.check(r[col["water_in_plate"]] == 0,
+                      f"t = {r[0]:.3e} s: {r[col['water_in_plate']]:.0f} water particles inside the plate")
+        last = rows[-1]
+        print(f"t = {last[0]:.3e} s: deflection {last[col['deflection']]:.4g} m, "
+              f"failed {last[col['failed_plate']]:.0f}, crevasse r0 {last[col['crevasse_r0']]:.4g} m")
+        chk.check(last[col["deflection"]] > 0.0, f"plate not deflected: {last[col['deflection']]}")
+        chk.check(last[col["failed_plate"]] > 0, "no plate particle failed")
+        # the counter itself: a water particle at the plate's mid-plane
+        sys.path.insert(0, os.path.dirname(tool))
+        import contact_plate as cp  # noqa: E402
+        import numpy as np  # noqa: E402
+        import xml.etree.ElementTree as ET  # noqa: E402
+        ds = list(ET.parse(os.path.join(out, "particles.pvd")).getroot().iter("DataSet"))[0]
+        pts, d = cp.read_vtu(os.path.join(out, ds.get("file")))
+        iw, ip = cp.material_index(out, "water"), cp.material_index(out, "steel")
+        box = cp.plate_box(out, "steel")
+        pts = np.vstack([pts, [[0.3, -0.012, 0.0]]])
+        for k in d:
+            d[k] = np.concatenate([d[k], d[k][-1:] * 0])
+        d["material"][-1] = iw
+        row = cp.snapshot_row(0.0, pts, d, iw, ip, box, 0.116, 0.04)
+        chk.check(row[1] == 1, f"a water particle at the plate's mid-plane counted as {row[1]} (want 1)")
+        chk.check(row[2] == 1, f"... and inside the initial plate box as {row[2]} (want 1)")
+    chk.finish()
+
+
+if __name__ == "__main__":
+    main()
