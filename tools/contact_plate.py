@@ -23,6 +23,9 @@ row per snapshot (definitions in docs/theory/solids.md 14):
   plate particles with initial r <= --fragment-r (the central fragment):
   positive away from the charge; `fragment_intact`: the fraction of those
   particles still intact.
+- `plate_kinetic`: kinetic energy of the plate particles, eroded ones
+  included [J] (ring masses rho 2 pi r0 dr dz of the plate box's lattice,
+  rho the box's density in deck.resolved.toml);
 - `failed_plate`: eroded plate particles; `crevasse_r0`: the largest initial
   r of an eroded plate particle (0 when none), the radius of the failed
   region (crevasse) on the undeformed plate.
@@ -51,7 +54,7 @@ from vtu_read import read_vtu  # noqa: E402
 
 NEED = ["material", "failed", "initial_x", "initial_y", "displacement_y", "velocity"]
 COLUMNS = ["time", "water_in_plate", "water_in_initial_plate", "deflection", "fragment_displacement",
-           "fragment_velocity", "fragment_intact", "failed_plate", "crevasse_r0"]
+           "fragment_velocity", "fragment_intact", "plate_kinetic", "failed_plate", "crevasse_r0"]
 PLOTS = [  # quantity, y label, title
     ("deflection", "deflection [m] (positive away from the charge)", "plate deflection at R = {gauge_r} m"),
     ("fragment_displacement", "displacement [m] (away from the charge)",
@@ -74,13 +77,13 @@ def material_index(run, name):
 
 
 def plate_box(run, plate):
-    """(r_max, z_min, z_max) of the [[shapes]] box of the plate material in deck.resolved.toml."""
+    """(r_max, z_min, z_max, density) of the [[shapes]] box of the plate material in deck.resolved.toml."""
     import tomllib
     with open(os.path.join(run, "deck.resolved.toml"), "rb") as f:
         deck = tomllib.load(f)
     for s in deck.get("shapes", []):
         if s.get("material") == plate and s.get("type") == "box":
-            return s["max"][0], s["min"][1], s["max"][1]
+            return s["max"][0], s["min"][1], s["max"][1], s["density"]
     raise InputError(f"{run}: deck.resolved.toml has no box shape of material '{plate}'")
 
 
@@ -104,7 +107,7 @@ def snapshot_row(t, pts, d, iw, ip, box, gauge_r, fragment_r):
     intact = plate & ~failed
     r, z = pts[:, 0], pts[:, 1]
     water = mat == iw
-    r_max, z_min, z_max = box
+    r_max, z_min, z_max, rho = box
     in_box = int(np.sum(water & (r < r_max) & (z > z_min) & (z < z_max)))
     # the plate's current region, column by column (columns: initial r)
     r0 = np.round(d["initial_x"], 9)
@@ -139,9 +142,12 @@ def snapshot_row(t, pts, d, iw, ip, box, gauge_r, fragment_r):
     else:
         fdz = fvz = math.nan
     fint = float(frag.sum()) / max(1, int(frag_all.sum()))
+    nz = np.unique(np.round(d["initial_y"][plate], 9)).size
+    m = rho * 2.0 * math.pi * d["initial_x"][plate] * (r_max / max(1, cols.size)) * ((z_max - z_min) / max(1, nz))
+    ke = 0.5 * float(np.sum(m * np.sum(d["velocity"][plate, :2] ** 2, axis=1)))
     fp = plate & failed
     crev = float(np.max(d["initial_x"][fp])) if fp.any() else 0.0
-    return [t, n_in, in_box, defl, fdz, fvz, fint, int(fp.sum()), crev]
+    return [t, n_in, in_box, defl, fdz, fvz, fint, ke, int(fp.sum()), crev]
 
 
 def analyse(run, water, plate, gauge_r, fragment_r):
@@ -195,12 +201,13 @@ def combine(out, prefix, labels, results, args):
              title.format(gauge_r=args.gauge_r, fragment_r=args.fragment_r))
     head = ["variant", "t_ms", "crevasse_r0_m", "deflection_m", "fragment_displacement_m",
             "fragment_velocity_m_s",
-            "fragment_intact", "failed_plate", "max_water_in_plate"]
+            "fragment_intact", "plate_kinetic_J", "failed_plate", "max_water_in_plate"]
     table = []
     for lab, res in zip(labels, results):
         last = res[-1]
-        table.append([lab, f"{last[0] * 1e3:.4g}", f"{last[8]:.4g}", f"{last[3]:.4g}", f"{last[4]:.4g}",
-                      f"{last[5]:.4g}", f"{last[6]:.3g}", str(last[7]), str(max(r[1] for r in res))])
+        table.append([lab, f"{last[0] * 1e3:.4g}", f"{last[9]:.4g}", f"{last[3]:.4g}", f"{last[4]:.4g}",
+                      f"{last[5]:.4g}", f"{last[6]:.3g}", f"{last[7]:.4g}", str(last[8]),
+                      str(max(r[1] for r in res))])
     with open(os.path.join(out, f"{prefix}_table.csv"), "w", newline="", encoding="utf-8") as f:
         w = csv.writer(f)
         w.writerow(head)
@@ -234,7 +241,7 @@ def main():
         return 2
     for lab, res in zip(labels, results):
         print(f"{lab}: {len(res)} snapshots, max water_in_plate {max(r[1] for r in res)}, "
-              f"final deflection {res[-1][3]:.4g} m, crevasse r0 {res[-1][8]:.4g} m")
+              f"final deflection {res[-1][3]:.4g} m, crevasse r0 {res[-1][9]:.4g} m")
     if a.out:
         combine(a.out, a.prefix, labels, results, a)
     return 0

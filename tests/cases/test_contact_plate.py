@@ -2,9 +2,9 @@
 """Coarse underwater contact explosion on a steel plate (issue 10;
 cases/contact-plate, docs/theory/solids.md 14): the shipped deck
 2to1-point-bottom.toml (water + TNT + steel_4340 with erosion, rz area
-form) at --scale 0.5 (dx = 6 mm, 4 particles through the plate), with the
-water hemisphere cut to 0.3 m and the run to 0.1 ms, on one thread; then
-tools/contact_plate.py on the run folder:
+form) at --scale 0.5 (dx = 4.8 mm, 5 particles through the plate, about
+9,400 particles) to its end at 0.24 ms, without its pictures, on one
+thread (about 30 s); then tools/contact_plate.py on the run folder:
 
 - the run finishes (exit 0, status "finished") with |energy error| < 2 %
   (issue 10's bound; the reason for it is in cases/contact-plate/README.md);
@@ -32,12 +32,9 @@ def main():
     chk = lib.Checker("contact_plate")
     with open(os.path.join(src, "cases", "contact-plate", "2to1-point-bottom.toml"), encoding="utf-8") as f:
         text = f.read()
+    if not chk.check("[[images]]" in text, "deck has no [[images]]"):
+        chk.finish()
     text = text.split("[[images]]")[0]
-    for old, new in (("radius = 0.5\n", "radius = 0.3\n"), ("t_end = 0.00024", "t_end = 1.0e-4"),
-                     ("min = [0.0, -0.5]", "min = [0.0, -0.3]"), ("max = [0.85, 0.55]", "max = [0.85, 0.35]")):
-        if not chk.check(old in text, f"deck lacks {old!r}"):
-            chk.finish()
-        text = text.replace(old, new, 1)
     tool = os.path.join(src, "tools", "contact_plate.py")
     with lib.tempdir("contactplate") as tmp:
         deck = lib.write(os.path.join(tmp, "plate.toml"), text)
