@@ -52,6 +52,27 @@ def detonator(kind, end, r, l):
             f'start = [0.0, {z:.6f}]     # axis is a disc (docs/deck.md 16.2)\nend = [{r:.6f}, {z:.6f}]\n')
 
 
+PLATE_VIEW = "[[-0.4, -0.2], [0.4, 0.05]]"
+IMAGES = [  # name, field, material, time [s], range, colormap, region
+    ("water_pressure", "pressure", "water", "1.5e-4", "[0.0, 5.0e8]", "inferno", "[[-0.5, -0.1], [0.5, 0.5]]"),
+    ("plate_von_mises", "von_mises_stress", "steel", "1.5e-4", "[0.0, 1.5e9]", "viridis", PLATE_VIEW),
+    ("plate_failed", "failed", "steel", "2.4e-4", "[0.0, 1.0]", "coolwarm", PLATE_VIEW),
+]
+
+
+def images():
+    return "\n".join(f"""[[images]]
+name = "{n}"
+field = "{f}"
+material = "{m}"
+times = [{t}]
+range = {r}
+colormap = "{c}"
+region = {g}
+units = "m"
+""" for n, f, m, t, r, c, g in IMAGES)
+
+
 def deck(name, k, kind, end):
     r, l = charge(k)
     where = "upper end (away from the plate)" if end == "top" else "lower end (on the plate)"
@@ -129,36 +150,7 @@ interval = 1.0e-5
 fields = ["velocity", "density", "pressure", "material", "id", "von_mises_stress", "plastic_strain",
           "failed", "displacement_x", "displacement_y", "initial_x", "initial_y"]
 
-[[images]]
-name = "water_pressure"
-field = "pressure"
-material = "water"
-times = [1.5e-4]
-range = [0.0, 5.0e8]
-colormap = "inferno"
-region = [[-0.5, -0.1], [0.5, 0.5]]
-units = "m"
-
-[[images]]
-name = "plate_von_mises"
-field = "von_mises_stress"
-material = "steel"
-times = [1.5e-4]
-range = [0.0, 1.5e9]
-colormap = "viridis"
-region = [[-0.4, -0.2], [0.4, 0.05]]
-units = "m"
-
-[[images]]
-name = "plate_failed"
-field = "failed"
-material = "steel"
-times = [2.4e-4]
-range = [0.0, 1.0]
-colormap = "coolwarm"
-region = [[-0.4, -0.2], [0.4, 0.05]]
-units = "m"
-"""
+{images()}"""
 
 
 def main():
