@@ -4,10 +4,12 @@ cases/contact-plate, docs/theory/solids.md 14): the shipped deck
 2to1-point-bottom.toml (water + TNT + steel_4340 with erosion, rz area
 form) at --scale 0.5 (dx = 4.8 mm, 5 particles through the plate, about
 9,400 particles) to its end at 0.24 ms, without its pictures, on one
-thread (about 30 s); then tools/contact_plate.py on the run folder:
+thread (25 s of CPU; 36 s to 5 min of wall time on the shared 2-core
+machine where it was written); then tools/contact_plate.py on the run
+folder:
 
 - the run finishes (exit 0, status "finished") with |energy error| < 2 %
-  (issue 10's bound; the reason for it is in cases/contact-plate/README.md);
+  (issue 10's bound; why: docs/theory/solids.md 14, "Energy");
 - at every snapshot no water particle lies inside the plate's current
   region (column `water_in_plate` of contact_plate.csv is 0);
 - the plate was loaded: its deflection at R = 0.116 m at the end is > 0
