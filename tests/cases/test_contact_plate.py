@@ -16,7 +16,10 @@ folder:
   and some plate particles failed at eps_fail (else the counts above would
   pass for a charge that never went off);
 - the counter counts: a water particle put at the plate's mid-plane of a
-  snapshot is counted as 1 (the check above is able to fail).
+  snapshot is counted as 1 (the check above is able to fail);
+- the deck keys the case added: the hemisphere holds about half the
+  particles of the whole sphere, a zero `half` and an unknown
+  `[[images]].material` are deck errors (exit 2) naming file, line and key.
 
     /usr/bin/python3 tests/cases/test_contact_plate.py PATH_TO_BLASTSPH SOURCE_DIR
 """
@@ -29,6 +32,32 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import blastsph_testlib as lib  # noqa: E402
 
 
+def water_particles(proc):
+    for line in proc.stdout.splitlines():
+        if line.startswith("water "):
+            return int(line.split()[1])
+    return -1
+
+
+def check_deck_keys(exe, text, chk):
+    """`half` of a sphere shape and `material` of [[images]] (docs/deck.md 5, 19)."""
+    with lib.tempdir("contactplate_keys") as tmp:
+        half = lib.run(exe, ["check", lib.write(os.path.join(tmp, "half.toml"), text), "--scale", 0.25])
+        whole = lib.run(exe, ["check", lib.write(os.path.join(tmp, "whole.toml"),
+                                                lib.replace_once(text, "half = [0.0, 1.0]", "")), "--scale", 0.25])
+        nh, nw = water_particles(half), water_particles(whole)
+        print(f"water particles: hemisphere {nh}, whole sphere {nw}")
+        chk.check(nh > 0 and abs(nw / max(nh, 1) - 2.0) < 0.1, f"hemisphere {nh} vs sphere {nw} water particles")
+        bad = lib.write(os.path.join(tmp, "bad.toml"), lib.replace_once(text, "half = [0.0, 1.0]", "half = [0.0, 0.0]"))
+        p = lib.run(exe, ["check", bad])
+        chk.check(p.returncode == 2 and "bad.toml:" in p.stderr and "'shapes[0].half'" in p.stderr,
+                  f"zero half: {lib.describe(p)}")
+        img = text + '[[images]]\nfield = "failed"\nmaterial = "watr"\ntimes = [1.0e-4]\n'
+        p = lib.run(exe, ["check", lib.write(os.path.join(tmp, "img.toml"), img)])
+        chk.check(p.returncode == 2 and "img.toml:" in p.stderr and "'images[0].material'" in p.stderr
+                  and "'watr'" in p.stderr, f"unknown images material: {lib.describe(p)}")
+
+
 def main():
     exe, src = lib.parse_args()
     chk = lib.Checker("contact_plate")
@@ -38,6 +67,7 @@ def main():
         chk.finish()
     text = text.split("[[images]]")[0]
     tool = os.path.join(src, "tools", "contact_plate.py")
+    check_deck_keys(exe, text, chk)
     with lib.tempdir("contactplate") as tmp:
         deck = lib.write(os.path.join(tmp, "plate.toml"), text)
         out = os.path.join(tmp, "run")
