@@ -51,6 +51,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from vtu_read import read_vtu  # noqa: E402
+from atomic_out import atomic_open  # noqa: E402
 
 NEED = ["material", "failed", "initial_x", "initial_y", "displacement_y", "velocity"]
 COLUMNS = ["time", "water_in_plate", "water_in_initial_plate", "deflection", "fragment_displacement",
@@ -166,7 +167,7 @@ def analyse(run, water, plate, gauge_r, fragment_r):
         rows.append(snapshot_row(float(ds.get("timestep")), pts, d, iw, ip, box, gauge_r, fragment_r))
     if not rows:
         raise InputError(f"{pvd}: no snapshots")
-    with open(os.path.join(run, "contact_plate.csv"), "w", newline="", encoding="utf-8") as f:
+    with atomic_open(os.path.join(run, "contact_plate.csv"), "w", newline="", encoding="utf-8") as f:
         w = csv.writer(f)
         w.writerow(COLUMNS)
         for row in rows:
@@ -192,7 +193,7 @@ def combine(out, prefix, labels, results, args):
     for q, ylabel, title in PLOTS:
         j = COLUMNS.index(q)
         path = os.path.join(out, f"{prefix}_{q}.csv")
-        with open(path, "w", newline="", encoding="utf-8") as f:
+        with atomic_open(path, "w", newline="", encoding="utf-8") as f:
             w = csv.writer(f)
             w.writerow(["time_ms"] + labels)
             for k in range(n):
@@ -208,13 +209,13 @@ def combine(out, prefix, labels, results, args):
         table.append([lab, f"{last[0] * 1e3:.4g}", f"{last[9]:.4g}", f"{last[3]:.4g}", f"{last[4]:.4g}",
                       f"{last[5]:.4g}", f"{last[6]:.3g}", f"{last[7]:.4g}", str(last[8]),
                       str(max(r[1] for r in res))])
-    with open(os.path.join(out, f"{prefix}_table.csv"), "w", newline="", encoding="utf-8") as f:
+    with atomic_open(os.path.join(out, f"{prefix}_table.csv"), "w", newline="", encoding="utf-8") as f:
         w = csv.writer(f)
         w.writerow(head)
         w.writerows(table)
     md = "| " + " | ".join(head) + " |\n|" + "---|" * len(head) + "\n"
     md += "".join("| " + " | ".join(r) + " |\n" for r in table)
-    with open(os.path.join(out, f"{prefix}_table.md"), "w", encoding="utf-8") as f:
+    with atomic_open(os.path.join(out, f"{prefix}_table.md"), "w", encoding="utf-8") as f:
         f.write(md)
     print(md, end="")
 
