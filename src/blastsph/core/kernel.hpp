@@ -44,6 +44,22 @@ struct CubicSpline {
     else if (q < 2.0) { const double t = 2.0 - q; f = -0.75 * t * t; }
     return sigma() * inv_h_pow(h) * f / h;
   }
+  /// 1/h^KD from ih = 1/h (multiplications only).
+  static constexpr double ih_pow(double ih) {
+    if constexpr (KD == 1) return ih;
+    else if constexpr (KD == 2) return ih * ih;
+    else return ih * ih * ih;
+  }
+  /// dW/dr from ih = 1/h: the same function as dw() without its three
+  /// divisions, for the pair loop (docs/performance.md); equal to dw() to
+  /// rounding.
+  static double dw_ih(double r, double ih) {
+    const double q = r * ih;
+    double f = 0.0;
+    if (q < 1.0) f = -3.0 * q + 2.25 * q * q;
+    else if (q < 2.0) { const double t = 2.0 - q; f = -0.75 * t * t; }
+    return sigma() * ih_pow(ih) * ih * f;
+  }
 };
 
 /// Wendland C2 in KD dimensions (support 2h).
@@ -72,6 +88,16 @@ struct WendlandC2 {
     if constexpr (KD == 1) f = -12.0 * s * t * t;
     else f = -20.0 * s * t * t * t;
     return sigma() * inv_h_pow(h) * f * 0.5 / h;
+  }
+  /// dW/dr from ih = 1/h without divisions (see CubicSpline::dw_ih).
+  static double dw_ih(double r, double ih) {
+    const double s = 0.5 * r * ih;
+    if (s >= 1.0) return 0.0;
+    const double t = 1.0 - s;
+    double f;  // d f / d s
+    if constexpr (KD == 1) f = -12.0 * s * t * t;
+    else f = -20.0 * s * t * t * t;
+    return sigma() * CubicSpline<KD>::ih_pow(ih) * f * 0.5 * ih;
   }
 };
 

@@ -32,8 +32,13 @@ void NeighbourSearch<D>::build(const std::vector<Vec<D>>& x, const std::vector<d
                                const std::vector<int32_t>& active, double kappa) {
   const std::size_t n = x.size();
   n_levels_ = 0;
-  offsets_.assign(n + 1, 0);
-  indices_.clear();
+  ends_.assign(n, 0);
+  total_pairs_ = 0;
+  constexpr std::size_t block = kBlock;
+  const std::size_t nblocks = (n + block - 1) / block;
+  if (block_lists_.size() < nblocks) block_lists_.resize(nblocks);
+  block_data_.assign(nblocks, nullptr);
+  for (std::size_t b = 0; b < nblocks; ++b) block_data_[b] = block_lists_[b].data();
   double h_min = std::numeric_limits<double>::max();
   for (std::size_t i = 0; i < n; ++i)
     if (active[i]) h_min = std::min(h_min, h[i]);
@@ -100,15 +105,16 @@ void NeighbourSearch<D>::build(const std::vector<Vec<D>>& x, const std::vector<d
     }
   }
 
-  // --- query, in blocks so that the CSR order is independent of threads
-  constexpr std::size_t block = 512;
-  const std::size_t nblocks = (n + block - 1) / block;
-  if (block_lists_.size() < nblocks) block_lists_.resize(nblocks);
+  // --- query, in blocks so that the list order is independent of threads
   auto& block_lists = block_lists_;
 #pragma omp parallel for schedule(dynamic, 4) if (nblocks > 4)
   for (std::size_t b = 0; b < nblocks; ++b) {
+    // out's size is its buffer, kept between builds; the block's lists fill
+    // out[0, used) (used = ends_ of its last particle). Growing by 1/4 when a
+    // row of candidates does not fit (zero-filling only the new part) keeps
+    // the slack small; a block that shrank a lot gives memory back below.
     auto& out = block_lists[b];
-    out.clear();
+    std::size_t used = 0;
     const std::size_t i0 = b * block, i1 = std::min(n, i0 + block);
     for (std::size_t i = i0; i < i1; ++i) {
       if (active[i]) {
@@ -139,11 +145,20 @@ void NeighbourSearch<D>::build(const std::vector<Vec<D>>& x, const std::vector<d
             row *= static_cast<std::size_t>(L.dims[0]);
             const uint32_t s = L.cell_start[row + static_cast<std::size_t>(lo[0])];
             const uint32_t e = L.cell_start[row + static_cast<std::size_t>(up[0]) + 1];
+            // branch-free compaction: every candidate is written, and the
+            // end moves on only for a neighbour (about a quarter of them, an
+            // unpredictable branch otherwise); same order as a push_back
+            std::size_t kk = used;
+            if (kk + (e - s) > out.size()) out.resize(std::max(out.size() + out.size() / 4, kk + (e - s) + 2048));
+            uint32_t* o = out.data();
             for (uint32_t a = s; a < e; ++a) {
               const double r2 = norm2(xi - L.xs[a]);
               const double rc = kappa * 0.5 * (hi + L.hs[a]);
-              if (r2 < rc * rc && L.particles[a] != i) out.push_back(L.particles[a]);
+              const uint32_t pa = L.particles[a];
+              o[kk] = pa;
+              kk += static_cast<std::size_t>((r2 < rc * rc) & (pa != i));
             }
+            used = kk;
             int k = 1;
             for (; k < D; ++k) {
               if (++idx[k] <= up[k]) break;
@@ -153,25 +168,20 @@ void NeighbourSearch<D>::build(const std::vector<Vec<D>>& x, const std::vector<d
           }
         }
       }
-      offsets_[i + 1] = out.size();  // local count so far; fixed up below
+      ends_[i] = static_cast<uint32_t>(used);  // local to the block
     }
+    if (out.size() > used + used / 2 + 4096) {
+      out.resize(used + used / 16 + 2048);
+      out.shrink_to_fit();
+    }
+    block_data_[b] = out.data();
   }
-  // prefix over blocks, then copy
-  std::vector<uint64_t> block_base(nblocks + 1, 0);
-  for (std::size_t b = 0; b < nblocks; ++b) block_base[b + 1] = block_base[b] + block_lists[b].size();
-  indices_.resize(block_base[nblocks]);
-#pragma omp parallel for schedule(static) if (nblocks > 4)
-  for (std::size_t b = 0; b < nblocks; ++b) {
-    const std::size_t i0 = b * block, i1 = std::min(n, i0 + block);
-    for (std::size_t i = i0; i < i1; ++i) offsets_[i + 1] += block_base[b];
-    std::copy(block_lists[b].begin(), block_lists[b].end(), indices_.begin() + static_cast<std::ptrdiff_t>(block_base[b]));
-  }
-  offsets_[0] = 0;
+  for (std::size_t b = 0; b < nblocks; ++b) total_pairs_ += ends_[std::min(n, (b + 1) * block) - 1];
 }
 
 template <int D>
 std::size_t NeighbourSearch<D>::bytes() const {
-  std::size_t b = offsets_.capacity() * sizeof(uint64_t) + indices_.capacity() * sizeof(uint32_t);
+  std::size_t b = ends_.capacity() * sizeof(uint32_t) + block_data_.capacity() * sizeof(void*);
   for (const auto& l : block_lists_) b += l.capacity() * sizeof(uint32_t);
   for (const Level& L : levels_)
     b += (L.cell_start.capacity() + L.particles.capacity()) * sizeof(uint32_t) +

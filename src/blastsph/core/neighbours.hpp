@@ -8,8 +8,12 @@
 /// a handful of levels instead of one grid sized by the largest h.
 /// Pair criterion (symmetric, so i in list(j) <=> j in list(i)):
 ///   |x_i - x_j| < kappa * h_ij,  h_ij = (h_i + h_j) / 2.
-/// The list is CSR (offsets, indices); its order depends only on positions,
-/// never on the number of threads, so results are reproducible.
+/// The lists are stored per block of kBlock consecutive particles: the block
+/// that the query filled is kept as it is (no copy into one global array,
+/// which needed the lists twice at the peak, docs/performance.md). Within a
+/// block the lists are contiguous, CSR-like, with per-particle local ends.
+/// Their order depends only on positions, never on the number of threads, so
+/// results are reproducible.
 #include <cstdint>
 #include <vector>
 
@@ -20,17 +24,36 @@ namespace blastsph {
 template <int D>
 class NeighbourSearch {
  public:
+  NeighbourSearch() = default;
+  // block_data_ points into block_lists_: a copy re-points it at its own lists
+  NeighbourSearch(const NeighbourSearch& o) { *this = o; }
+  NeighbourSearch& operator=(const NeighbourSearch& o) {
+    if (this == &o) return *this;
+    levels_ = o.levels_; n_levels_ = o.n_levels_; members_ = o.members_;
+    ends_ = o.ends_; total_pairs_ = o.total_pairs_; block_lists_ = o.block_lists_;
+    block_data_.resize(o.block_data_.size());
+    for (std::size_t b = 0; b < block_data_.size(); ++b) block_data_[b] = block_lists_[b].data();
+    return *this;
+  }
+  NeighbourSearch(NeighbourSearch&&) noexcept = default;  // vector moves keep their buffers
+  NeighbourSearch& operator=(NeighbourSearch&&) noexcept = default;
+
   /// Build the neighbour lists of all active particles (inactive ones get
   /// empty lists and appear in no list).
   void build(const std::vector<Vec<D>>& x, const std::vector<double>& h,
              const std::vector<int32_t>& active, double kappa);
 
-  std::size_t size() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
-  /// Neighbours of i: indices_[offsets_[i] .. offsets_[i+1]).
-  const uint32_t* begin(std::size_t i) const { return indices_.data() + offsets_[i]; }
-  const uint32_t* end(std::size_t i) const { return indices_.data() + offsets_[i + 1]; }
-  std::size_t count(std::size_t i) const { return offsets_[i + 1] - offsets_[i]; }
-  std::size_t total_pairs() const { return indices_.size(); }
+  /// Particles per storage block (a power of two).
+  static constexpr std::size_t kBlockBits = 9, kBlock = std::size_t{1} << kBlockBits;
+
+  std::size_t size() const { return ends_.size(); }
+  /// Neighbours of i: [begin(i), end(i)) inside the list of i's block.
+  const uint32_t* begin(std::size_t i) const {
+    return block_data_[i >> kBlockBits] + ((i & (kBlock - 1)) ? ends_[i - 1] : 0u);
+  }
+  const uint32_t* end(std::size_t i) const { return block_data_[i >> kBlockBits] + ends_[i]; }
+  std::size_t count(std::size_t i) const { return static_cast<std::size_t>(end(i) - begin(i)); }
+  std::size_t total_pairs() const { return total_pairs_; }
   /// Number of levels used in the last build (diagnostic).
   int levels() const { return static_cast<int>(n_levels_); }
   /// Bytes held by the lists and grids.
@@ -50,11 +73,12 @@ class NeighbourSearch {
   std::vector<Level> levels_;  // pool; the first n_levels_ are in use
   std::size_t n_levels_ = 0;
   std::vector<std::vector<uint32_t>> members_;  // scratch: particles per level
-  std::vector<uint64_t> offsets_;
-  std::vector<uint32_t> indices_;
-  // per-block scratch lists, kept between builds so that their memory is
+  std::vector<uint32_t> ends_;  // per particle: end of its list, local to its block
+  std::size_t total_pairs_ = 0;
+  // the lists of each block, kept between builds so that their memory is
   // reused instead of being allocated (and page-faulted) again every step
   std::vector<std::vector<uint32_t>> block_lists_;
+  std::vector<const uint32_t*> block_data_;  // block_lists_[b].data()
 };
 
 /// Brute-force reference with the same criterion (tests only): sorted lists.

@@ -48,24 +48,26 @@ struct Particles {
   /// Visit every array as f(name, role, vector&).
   template <class F>
   void for_each_field(F&& f) {
-    f("position", FieldRole::state, x);
-    f("velocity", FieldRole::state, v);
-    f("density", FieldRole::state, rho);
-    f("internal_energy", FieldRole::state, e);
-    f("h", FieldRole::state, h);
-    f("mass", FieldRole::state, m);
-    f("dx0", FieldRole::state, dx0);
-    f("material", FieldRole::state, mat);
-    f("id", FieldRole::state, id);
-    f("active", FieldRole::state, active);
-    f("pressure", FieldRole::derived, p);
-    f("sound_speed", FieldRole::derived, c);
-    f("acceleration", FieldRole::rate, dv);
-    f("density_rate", FieldRole::rate, drho);
-    f("energy_rate", FieldRole::rate, de);
-    f("h_rate", FieldRole::rate, dh);
-    f("mu_max", FieldRole::rate, mu_max);
+    visit_fields(*this, *this, [&f](const char* name, FieldRole role, auto& a, auto&) { f(name, role, a); });
     for (auto& [name, arr] : extra) f(name.c_str(), FieldRole::state, arr);
+  }
+
+  /// Fields that no step changes (a step's backup leaves them out).
+  static bool constant_field(const char* name) {
+    const std::string s = name;
+    return s == "mass" || s == "dx0" || s == "material" || s == "id";
+  }
+
+  /// Copy every field that a step may change from `src` (the extras
+  /// included); the constant ones (constant_field) are left as they are, so
+  /// a backup made with this holds them empty. Used for the step's roll-back
+  /// copy (docs/performance.md), which then costs 28 bytes per particle less
+  /// in 3D than a full copy.
+  void copy_varying_from(Particles& src) {
+    visit_fields(*this, src, [](const char* name, FieldRole, auto& dst, auto& from) {
+      if (!constant_field(name)) dst = from;
+    });
+    extra = src.extra;
   }
 
   /// Resize every field to n (new entries value-initialised).
@@ -93,6 +95,29 @@ struct Particles {
       auto old = arr;
       for (std::size_t k = 0; k < order.size(); ++k) arr[k] = old[order[k]];
     });
+  }
+
+ private:
+  /// The one list of the fixed fields: f(name, role, a.field, b.field).
+  template <class F>
+  static void visit_fields(Particles& a, Particles& b, F&& f) {
+    f("position", FieldRole::state, a.x, b.x);
+    f("velocity", FieldRole::state, a.v, b.v);
+    f("density", FieldRole::state, a.rho, b.rho);
+    f("internal_energy", FieldRole::state, a.e, b.e);
+    f("h", FieldRole::state, a.h, b.h);
+    f("mass", FieldRole::state, a.m, b.m);
+    f("dx0", FieldRole::state, a.dx0, b.dx0);
+    f("material", FieldRole::state, a.mat, b.mat);
+    f("id", FieldRole::state, a.id, b.id);
+    f("active", FieldRole::state, a.active, b.active);
+    f("pressure", FieldRole::derived, a.p, b.p);
+    f("sound_speed", FieldRole::derived, a.c, b.c);
+    f("acceleration", FieldRole::rate, a.dv, b.dv);
+    f("density_rate", FieldRole::rate, a.drho, b.drho);
+    f("energy_rate", FieldRole::rate, a.de, b.de);
+    f("h_rate", FieldRole::rate, a.dh, b.dh);
+    f("mu_max", FieldRole::rate, a.mu_max, b.mu_max);
   }
 };
 

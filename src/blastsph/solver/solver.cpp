@@ -360,7 +360,9 @@ template <class G, class K>
 bool Solver<G, K>::step() {
   const std::size_t n = P_.size();
   if (v0_.size() != n) {
-    v0_.resize(n); x0_.resize(n); rho0_.resize(n); e0_.resize(n); h0_.resize(n);
+    v0_.resize(n); rho0_.resize(n); e0_.resize(n); h0_.resize(n);
+    // leapfrog never reads x0_ (reflect_crossings skips an empty one)
+    x0_.resize(cfg_.integrator == Integrator::leapfrog ? 0 : n);
   }
   if (cfg_.reorder_every > 0 && steps_ % cfg_.reorder_every == 0)
     timed(0, [&] { P_.permute(space_filling_curve_order<D>(P_.x, P_.active)); });
@@ -385,7 +387,7 @@ bool Solver<G, K>::step() {
   }
   double dt = std::min(dt_next_, t_stop_ - t_);
   if (t_stop_ - t_ - dt < 1e-9 * dt) dt = t_stop_ - t_;
-  backup_ = P_;
+  backup_.copy_varying_from(P_);  // the roll-back copy, without the constant fields
   const std::size_t deact_before = deactivated_;
   const std::size_t refl_before = reflected_;
   const std::size_t wall_refl_before = wall_reflected_;
@@ -420,7 +422,7 @@ bool Solver<G, K>::step() {
       for (std::size_t i = 0; i < std::min(P_.size(), backup_.size()); ++i) {
         if (!P_.active[i]) continue;
         const double d = std::abs(P_.m[i] * (P_.e[i] + 0.5 * norm2(P_.v[i])) -
-                                  backup_.m[i] * (backup_.e[i] + 0.5 * norm2(backup_.v[i])));
+                                  P_.m[i] * (backup_.e[i] + 0.5 * norm2(backup_.v[i])));
         if (d > dmax) dmax = d, worst = i;
       }
       failure_ = {true,
@@ -435,7 +437,7 @@ bool Solver<G, K>::step() {
     }
   }
   if (!ok) {
-    P_ = backup_;
+    P_.copy_varying_from(backup_);  // m, dx0, mat, id: no step changes them
     deactivated_ = deact_before;
     reflected_ = refl_before;
     wall_reflected_ = wall_refl_before;

@@ -41,12 +41,30 @@ void stage_rates(Particles<G::dim>& P, const NeighbourSearch<G::dim>& ns,
   // fixed boundary particles do no work and take none: the whole pair work
   // goes to the fluid particle (docs/theory/sensor.md 2.2)
   const bool wall_full_work = cfg.wall_model == WallModel::boundary_particles;
+  // one alpha and one beta for all materials (the usual case): the pair
+  // means 0.5 (a + a) = a exactly, so the loop skips the per-pair material read
+  bool uniform_av = true;
+  for (const Material& m : mats) uniform_av = uniform_av && m.alpha == mats[0].alpha && m.beta == mats[0].beta;
+  // per particle, once: p/rho^2 and m/rho, which every pair would otherwise
+  // divide out again (ghosts included: they are neighbours). Kept per thread
+  // between calls so that they are not allocated every step.
+  static thread_local std::vector<double> pr_store, mr_store;
+  const std::ptrdiff_t n_all = static_cast<std::ptrdiff_t>(P.size());
+  pr_store.resize(P.size());
+  mr_store.resize(P.size());
+  double* const pr = pr_store.data();
+  double* const mr = mr_store.data();
+#pragma omp parallel for schedule(static) if (n_all > kOmpMinParticles)
+  for (std::ptrdiff_t j = 0; j < n_all; ++j) {
+    pr[j] = P.p[j] / (P.rho[j] * P.rho[j]);
+    mr[j] = P.m[j] / P.rho[j];
+  }
 #pragma omp parallel for schedule(dynamic, 256) if (n > kOmpMinParticles)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     if (!P.active[i]) continue;
     const Vec<D> xi = P.x[i], vi = P.v[i];
     const double hi = P.h[i], rhoi = P.rho[i], ci = P.c[i];
-    const double pri = P.p[i] / (rhoi * rhoi);
+    const double pri = pr[i];
     const Material& mi = mats[static_cast<std::size_t>(P.mat[i])];
     Vec<D> acc{}, acc_wall{};
     double cont = 0.0, de = 0.0, mu_max = 0.0;
@@ -57,14 +75,18 @@ void stage_rates(Particles<G::dim>& P, const NeighbourSearch<G::dim>& ns,
       const double r = std::sqrt(r2);
       if (r <= 0.0) continue;
       const double hij = 0.5 * (hi + P.h[j]);
-      const double dwdr = K::dw(r, hij);
+      const double dwdr = K::dw_ih(r, 1.0 / hij);  // two divisions per pair, not five
       const Vec<D> gradw = (dwdr / r) * xij;
       const Vec<D> vij = vi - P.v[j];
       const double vg = dot(vij, gradw);
-      const Material& mj = mats[static_cast<std::size_t>(P.mat[j])];
-      const auto visc = physics::monaghan_viscosity(
-          dot(vij, xij), r2, hij, 0.5 * (ci + P.c[j]), 0.5 * (rhoi + P.rho[j]),
-          0.5 * (mi.alpha + mj.alpha), 0.5 * (mi.beta + mj.beta));
+      double alpha = mi.alpha, beta = mi.beta;
+      if (!uniform_av) {
+        const Material& mj = mats[static_cast<std::size_t>(P.mat[j])];
+        alpha = 0.5 * (mi.alpha + mj.alpha);
+        beta = 0.5 * (mi.beta + mj.beta);
+      }
+      const auto visc = physics::monaghan_viscosity(dot(vij, xij), r2, hij, 0.5 * (ci + P.c[j]),
+                                                    0.5 * (rhoi + P.rho[j]), alpha, beta);
       const double rhoj = P.rho[j];
       mu_max = std::max(mu_max, visc.mu);  // the viscous step limit stays, also for contact pairs
       if (contact && P.mat[j] != P.mat[i]) {
@@ -80,14 +102,14 @@ void stage_rates(Particles<G::dim>& P, const NeighbourSearch<G::dim>& ns,
         cont += 2.0 * physics::continuity_pair(P.m[j], rhoj, wg);
         continue;
       }
-      const double prj = P.p[j] / (rhoj * rhoj);
+      const double prj = pr[j];
       const double f = physics::momentum_pair_factor(pri, prj, visc.pi);
       const Vec<D> aij = (P.m[j] * f) * gradw;
       acc -= aij;
       if (j >= wall_begin) acc_wall -= aij;
       if (wall_full_work && j >= wall_begin) de += physics::energy_pair(P.m[j], 2.0 * f, vg);
       else de += physics::energy_pair(P.m[j], physics::energy_pressure_factor(own_pressure, pri, prj) + visc.pi, vg);
-      cont += physics::continuity_pair(P.m[j], rhoj, vg);
+      cont += mr[j] * vg;  // physics::continuity_pair(m_j, rho_j, vg), m_j / rho_j precomputed
     }
     P.dv[i] = acc;
     if (wall_acc) (*wall_acc)[i] = acc_wall;
