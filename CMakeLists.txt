@@ -10,6 +10,12 @@ endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 add_compile_options(-Wall -Wextra)
 
+# Off by default so that packages run on any x86-64; scripts/bench turns it on
+# (docs/performance.md: the pair loop's gain from AVX-512/FMA code)
+option(BLASTSPH_NATIVE "compile for the building machine's CPU (-march=native)" OFF)
+if(BLASTSPH_NATIVE)
+  add_compile_options(-march=native)
+endif()
 # AddressSanitizer + UndefinedBehaviorSanitizer (scripts/test's sanitizer stage
 # builds build-asan with -DCMAKE_BUILD_TYPE=Debug -DBLASTSPH_SANITIZE=ON)
 option(BLASTSPH_SANITIZE "build with -fsanitize=address,undefined" OFF)
