@@ -84,5 +84,5 @@ int main(int argc, char** argv) {
   for (int r = 0; r < repeats; ++r) bw = std::max(bw, triad_bandwidth(a, b, c));
   std::printf("{\"threads\": %d, \"fma_gflops\": %.2f, \"triad_gb_per_s\": %.2f, \"array_mib\": %ld, \"repeats\": %d}\n",
               omp_get_max_threads(), fma * 1e-9, bw * 1e-9, mib, repeats);
-  return a[n / 2] == 7.0 ? 1 : 0;
+  return a[n / 2] == 7.0 ? 0 : 1;  // b + 3 c = 7: the triad ran
 }
