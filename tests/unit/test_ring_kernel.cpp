@@ -20,6 +20,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 #include <random>
 
@@ -198,4 +199,20 @@ TEST(RingKernel, OutsideSupportIsZero) {
   EXPECT_EQ(v.dw_dr, 0.0);
   EXPECT_EQ(v.dw_dz, 0.0);
   EXPECT_EQ(ring_kernel_quadrature(3.0, 0.0, 0.9, 0.0, 1.0).w, 0.0);
+}
+
+// A ring whose h or position went NaN inside a step must not make the table
+// lookup read outside the table (a segfault seen in a full free-field run,
+// 2026-12-15): the lookup falls back to the first cell and the NaN reaches
+// the rates, where the step's guard stops the run with its diagnostic.
+TEST(RingKernel, NanArgumentsStayInsideTheTable) {
+  const RingKernelTable& T = RingKernelTable::shared();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const auto& a : {std::array<double, 5>{0.1, 0.0, 0.1, 0.01, nan}, std::array<double, 5>{nan, 0.0, 0.1, 0.0, 0.02},
+                        std::array<double, 5>{0.1, nan, 0.1, 0.0, 0.02}, std::array<double, 5>{0.1, 0.0, 0.1, 0.0, 0.0}}) {
+    const RingKernelValue v = T.eval(a[0], a[1], a[2], a[3], a[4]);
+    const double w = T.value(a[0], a[1], a[2], a[3], a[4]);
+    EXPECT_FALSE(std::isfinite(v.w) && std::isfinite(w) && std::isfinite(v.dw_dr) && std::isfinite(v.dw_dz))
+        << "a NaN or zero-h input gave finite kernel values";
+  }
 }

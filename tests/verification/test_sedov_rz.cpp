@@ -105,7 +105,9 @@ TEST(SedovRZ, ShockRadiusAtAllAnglesBothFormulations) {
       const double err = Rs / R - 1.0;
       std::snprintf(buf, sizeof buf, " %+.2f", 100.0 * err);
       line += buf;
-      if (th <= 90.0 || th == 180.0) EXPECT_LT(std::abs(err), 0.03) << c.name << " theta = " << th;
+      if (th <= 90.0 || th == 180.0) {
+        EXPECT_LT(std::abs(err), 0.03) << c.name << " theta = " << th;
+      }
     }
     const auto mom = bv::momentum_budget(P);
     std::snprintf(buf, sizeof buf, "; R_exact %.4f m; axis crossings %zu; energy error %.2e; %lld steps; %.1f s",
@@ -115,8 +117,9 @@ TEST(SedovRZ, ShockRadiusAtAllAnglesBothFormulations) {
     bv::report(std::string("sedov_rz_") + (c.f == RzFormulation::ring ? "ring_" : "area_") +
                    (c.a == AxisTreatment::mirror ? "mirror" : "dynamic_boundary"),
                line);
-    if (c.a == AxisTreatment::dynamic_boundary || c.f == RzFormulation::area)
+    if (c.a == AxisTreatment::dynamic_boundary || c.f == RzFormulation::area) {
       EXPECT_EQ(solver.axis_crossings(), 0u) << c.name;
+    }
     EXPECT_LE(std::abs(mom.p[1]), 1e-10 * mom.abs_sum) << c.name;
     EXPECT_LT(std::abs(solver.energy_error()), 0.01) << c.name;
   }

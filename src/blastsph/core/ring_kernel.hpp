@@ -103,8 +103,12 @@ class RingKernelTable {
     double ft, fs;
   };
   Cell locate(double t, double s) const {
-    const double x = std::min(t, 2.0) * inv_dt_;
-    const double y = s * inv_ds_;
+    // a NaN argument (a ring whose h or position went NaN inside a step)
+    // reads the first cell instead of an index out of the table: the step's
+    // guard then stops the run on the NaN state with its diagnostic
+    // (docs/deck.md 12) rather than the process crashing here
+    const double x = t >= 0.0 ? std::min(t, 2.0) * inv_dt_ : 0.0;
+    const double y = s >= 0.0 ? s * inv_ds_ : 0.0;
     const int i = std::min(static_cast<int>(x), n_t_ - 1);
     const int j = std::min(static_cast<int>(y), n_s_ - 1);
     const Node* base = nodes_.data() + static_cast<std::size_t>(j) * stride_ + i;
