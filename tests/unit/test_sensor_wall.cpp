@@ -25,7 +25,7 @@ using namespace blastsph;
 // mirrors the symmetry ghosts (the edge images a closed column needs); with
 // 3 x 3 cells the middle cell is the column's footprint.
 std::string column_deck(double dx, int n_side, double height, double vz, double t_end, const std::string& top,
-                        const std::string& wall_extra = "") {
+                        const std::string& wall_extra = "", const std::string& numerics_extra = "") {
   const double L = n_side * dx;
   return fmt::format(R"(units = "SI"
 geometry = "3d"
@@ -69,13 +69,14 @@ ny = 3
 {wall_extra}
 [numerics]
 t_end = {t_end}
+{numerics_extra}
 [output]
 vtu = false
 )",
                      fmt::arg("lo", -L), fmt::arg("hi", 2 * L), fmt::arg("dom_top", 2 * height), fmt::arg("L", L),
                      fmt::arg("H", height), fmt::arg("dx", dx), fmt::arg("vz", vz), fmt::arg("top", top),
                      fmt::arg("c", 0.5 * L), fmt::arg("W", 3 * L), fmt::arg("t_end", t_end),
-                     fmt::arg("wall_extra", wall_extra));
+                     fmt::arg("wall_extra", wall_extra), fmt::arg("numerics_extra", numerics_extra));
 }
 
 
@@ -90,11 +91,11 @@ struct Reflection {
   double p_mean = 0.0, p_star = 0.0, energy_error = 0.0;
   std::size_t reflected = 0;
 };
-Reflection planar_reflection(const std::string& wall_extra) {
+Reflection planar_reflection(const std::string& wall_extra, const std::string& numerics_extra = "") {
   const double dx = 0.005;
   const int n = 4;
   const double L = n * dx, H = 0.6, t_end = 0.12;
-  ParsedDeck pd = parse_run_spec(column_deck(dx, n, H, -1.0, t_end, "", wall_extra), "shock.toml");
+  ParsedDeck pd = parse_run_spec(column_deck(dx, n, H, -1.0, t_end, "", wall_extra, numerics_extra), "shock.toml");
   Simulation<Geom3D> sim(pd.spec);
   sim.solver->initialise();
   SensorRecorder<3> sensor(pd.spec);
@@ -123,8 +124,9 @@ TEST(SensorWall, GasAtRestPushesWithPTimesArea) {
   const double L = n * dx;
   // closed on top as well: nothing moves, the pressure stays 1
   ParsedDeck pd = parse_run_spec(
-      column_deck(dx, n, L, 0.0, 1.0, "[[symmetry_planes]]\naxis = \"z\"\nposition = " + fmt::format("{}", L) +
-                                         "\nside = \"below\""),
+      column_deck(dx, n, L, 0.0, 1.0,
+                  "[[symmetry_planes]]\naxis = \"z\"\nposition = " + fmt::format("{}", L) + "\nside = \"below\"",
+                  "map = \"cell\""),  // the middle cell is exactly the column's footprint
       "rest.toml");
   ASSERT_TRUE(pd.spec.wall.has_value());
   Simulation<Geom3D> sim(pd.spec);
@@ -241,6 +243,50 @@ TEST(SensorWallBoundaryParticles, PlanarShockReflectsWithExactPressure) {
   EXPECT_NEAR(r.p_mean / r.p_star, 1.0, 0.05) << "wall pressure " << r.p_mean << " exact " << r.p_star;
 }
 
+// The lattice of cases/sensor-75g: boundary-particle sites 1.5 times the
+// particle spacing with h = 2 dx, so h / spacing = 1.33 as there (sites at
+// h_max / h_factor, the products arriving with h at h_max; docs/theory/sensor.md
+// 2.2). The push of gas at rest within 3 % of p A as on the particles' own
+// lattice (here it is the kernel sum of an unmatched half-space lattice), the
+// reflected pressure within 5 % of the exact one; the gas at rest is no
+// longer an exact equilibrium (below).
+TEST(SensorWallBoundaryParticles, CoarserLatticeAtTheCasesRatio) {
+  const double dx = 0.01;
+  const int n = 8;
+  const double L = n * dx;
+  ParsedDeck pd = parse_run_spec(
+      column_deck(dx, n, L, 0.0, 1.0,
+                  "[[symmetry_planes]]\naxis = \"z\"\nposition = " + fmt::format("{}", L) + "\nside = \"below\"",
+                  "model = \"boundary_particles\"\nspacing = " + fmt::format("{}", 1.5 * dx), "h_factor = 2.0"),
+      "rest_bp_coarse.toml");
+  Simulation<Geom3D> sim(pd.spec);
+  sim.solver->initialise();
+  SensorRecorder<3> sensor(pd.spec);
+  sensor.record(0.0, sim.particles, *sim.solver->wall_accelerations());
+  const double push0 = -sensor.force()[2] / (L * L);
+  // 300 steps, about 4 sound crossings of the column: the gas next to the
+  // unmatched lattice moves, but stays below 3 % of c (measured: at most
+  // 2.7 % of c over 400 steps, not growing); bound 5 % of c, and
+  // the last third no more than 1.5 times the first (bounded, not unstable)
+  double v_first = 0.0, v_last = 0.0;
+  for (int s = 0; s < 300; ++s) {
+    ASSERT_TRUE(sim.solver->step()) << sim.solver->failure().reason;
+    double vm = 0.0;
+    for (std::size_t i = 0; i < sim.particles.size(); ++i) vm = std::max(vm, norm(sim.particles.v[i]));
+    (s < 100 ? v_first : v_last) = std::max(s < 100 ? v_first : v_last, vm);
+  }
+  const double vmax = std::max(v_first, v_last);
+  const Reflection r = planar_reflection("model = \"boundary_particles\"\nspacing = 0.0075", "h_factor = 2.0");
+  std::cout << fmt::format("boundary particles, sites 1.5 dx, h = 2 dx: at rest -R_z / (p A) = {:.5f}, max |v| "
+                           "{:.2e} (steps 1-100) {:.2e} (101-300); reflected pressure ratio {:.4f} (exact p* {:.5f}), "
+                           "energy error {:.2e}\n",
+                           push0, v_first, v_last, r.p_mean / r.p_star, r.p_star, r.energy_error);
+  EXPECT_NEAR(push0, 1.0, 0.03);
+  EXPECT_LT(vmax, 0.05 * std::sqrt(1.4));
+  EXPECT_LT(v_last, 1.5 * v_first);
+  EXPECT_NEAR(r.p_mean / r.p_star, 1.0, 0.05) << "wall pressure " << r.p_mean << " exact " << r.p_star;
+}
+
 TEST(SensorWall, BadNormalNamesTheKey) {
   std::string d = column_deck(0.01, 4, 0.04, 0.0, 1.0, "");
   d.replace(d.find("normal = [0, 0, 1]"), 18, "normal = [0, 1, 1]");
@@ -268,6 +314,7 @@ TEST(SensorWall, RecorderArithmeticOnKnownForces) {
   w.size[1] = 0.2;  // y in [1.9, 2.1], 1 cell
   w.nx = 2;
   w.ny = 1;
+  w.footprint_map = false;  // each push into the cell below the particle
   spec.wall = w;
   Particles<3> P;
   P.resize(3);
@@ -327,4 +374,73 @@ TEST(SensorWall, CrossingsPutBackOnlyOnThePlate) {
   ASSERT_EQ(src.size(), 1u);
   EXPECT_EQ(src[0], 0u);
   EXPECT_DOUBLE_EQ(P.x[3][2], -0.01);
+}
+
+TEST(SensorWall, FootprintMapSpreadsThePushOverTheKernel) {
+  // the cumulative of the 1-D cubic B-spline (driver/sensor_footprint.hpp)
+  EXPECT_DOUBLE_EQ(sensor::m4_cumulative(-2.5), 0.0);
+  EXPECT_DOUBLE_EQ(sensor::m4_cumulative(0.0), 0.5);
+  EXPECT_DOUBLE_EQ(sensor::m4_cumulative(2.0), 1.0);
+  auto spline = [](double q) {
+    const double s = std::abs(q);
+    return s < 1.0 ? (std::pow(2.0 - s, 3) - 4.0 * std::pow(1.0 - s, 3)) / 6.0 : s < 2.0 ? std::pow(2.0 - s, 3) / 6.0 : 0.0;
+  };
+  for (double q : {-1.7, -0.4, 0.3, 1.0, 1.4}) {
+    const double e = 1e-6;
+    EXPECT_NEAR((sensor::m4_cumulative(q + e) - sensor::m4_cumulative(q - e)) / (2 * e), spline(q), 1e-8) << q;
+  }
+  // one particle in the middle of a 9 x 9 plate of 0.1 cells, h = 0.15: its
+  // normal push is shared among the cells it reaches, symmetrically about it,
+  // and the map integrates to the push; one beside the plate gives the edge
+  // cells part of its push
+  RunSpec spec;
+  spec.geometry = "3d";
+  spec.dim = 3;
+  WallSpec w;
+  w.center = {0.0, 0.0, 0.0};
+  w.axis = 2;
+  w.side = +1;
+  w.size[0] = w.size[1] = 0.9;
+  w.nx = w.ny = 9;
+  spec.wall = w;
+  Particles<3> P;
+  P.resize(1);
+  P.x[0] = Vec<3>{{0.0, 0.0, 0.02}};
+  P.m[0] = 1.0, P.h[0] = 0.15, P.active[0] = 1;
+  std::vector<Vec<3>> acc = {Vec<3>{{0.0, 0.0, 5.0}}};
+  SensorRecorder<3> s(spec);
+  s.record(0.0, P, acc);
+  const auto& p = s.cell_pressure();
+  const double A = s.cell_area();
+  double sum = 0.0;
+  for (double v : p) sum += v * A;
+  EXPECT_NEAR(sum, 5.0, 1e-12);
+  auto at = [&](int i, int j) { return p[static_cast<std::size_t>(j * 9 + i)]; };
+  EXPECT_NEAR(at(3, 4), at(5, 4), 1e-12);
+  EXPECT_NEAR(at(4, 3), at(4, 5), 1e-12);
+  EXPECT_NEAR(at(3, 4), at(4, 3), 1e-12);
+  EXPECT_NEAR(at(3, 3), at(5, 5), 1e-12);
+  EXPECT_GT(at(4, 4), at(3, 4));
+  EXPECT_GT(at(3, 4), at(3, 3));
+  EXPECT_GT(at(1, 4), 0.0);   // the cell [-0.35, -0.25] is partly within 2 h = 0.3
+  EXPECT_EQ(at(0, 4), 0.0);   // [-0.45, -0.35] is beyond it
+  // the share of the middle cell is the square of the spline's integral over [-0.05, 0.05]
+  const double w1 = sensor::m4_cumulative(0.05 / 0.15) - sensor::m4_cumulative(-0.05 / 0.15);
+  EXPECT_NEAR(at(4, 4) * A, 5.0 * w1 * w1, 1e-12);
+  // h below the cell size: the footprint is one cell wide at least (the PCS
+  // assignment of Hockney & Eastwood), so the middle cell gets (F(1/2) - F(-1/2))^2
+  P.h[0] = 0.01;
+  s.record(0.5, P, acc);
+  const double w0 = sensor::m4_cumulative(0.5) - sensor::m4_cumulative(-0.5);
+  EXPECT_NEAR(s.cell_pressure()[40] * A, 5.0 * w0 * w0, 1e-12);
+  P.h[0] = 0.15;
+  // a particle 0.05 beside the plate's edge x = 0.45: the edge column gets
+  // what of its footprint lies on the plate (the cumulative below 0.45), the
+  // moment and force still count it whole
+  P.x[0] = Vec<3>{{0.5, 0.0, 0.02}};
+  s.record(1.0, P, acc);
+  sum = 0.0;
+  for (double v : s.cell_pressure()) sum += v * A;
+  EXPECT_NEAR(sum, 5.0 * sensor::m4_cumulative(-0.05 / 0.15), 1e-12);
+  EXPECT_NEAR(s.force()[2], -5.0, 1e-12);
 }

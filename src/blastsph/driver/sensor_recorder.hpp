@@ -8,9 +8,12 @@
 /// (each pair force acts along x_i - x_j', which crosses the plane at the
 /// pair's midpoint, so x_i is a point of its line of action and M is the
 /// exact moment of the pair forces about the sensor centre c). The pressure of
-/// cell k is the normal part of the forces of the particles whose projection
-/// on the wall falls in the cell, over the cell area:
-///   P_k = sum_{i in k} f_i . n / A_cell   (n: wall normal, towards the fluid).
+/// cell k is the normal part of the particles' forces shared among the cells
+/// by each particle's kernel footprint (sensor_footprint.hpp), over the cell
+/// area:
+///   P_k = sum_i w_ik f_i . n / A_cell   (n: wall normal, towards the fluid),
+/// w_ik the share of cell k in the footprint of particle i (`[wall] map =
+/// "cell"`: 1 for the cell i projects into, 0 elsewhere).
 /// Every step: sensor.csv (time, R, |R|, M, |M|, max_k P_k); running maxima
 /// per cell and the impulse per cell (trapezoidal in time). At the end:
 /// sensor_maxp.csv, sensor_impulse.csv, the map sensor_maxp.png and a
@@ -28,6 +31,7 @@
 #include <vector>
 
 #include "blastsph/core/particles.hpp"
+#include "blastsph/driver/sensor_footprint.hpp"
 #include "blastsph/io/checkpoint.hpp"
 #include "blastsph/io/csv.hpp"
 #include "blastsph/io/json.hpp"
@@ -145,11 +149,20 @@ class SensorRecorder {
         for (int k = 0; k < 3; ++k) r[k] = P.x[i][k] - w_.center[static_cast<std::size_t>(k)];
         R -= f;
         M -= Vec<3>{{r[1] * f[2] - r[2] * f[1], r[2] * f[0] - r[0] * f[2], r[0] * f[1] - r[1] * f[0]}};
-        const long iu = static_cast<long>(std::floor((r[u] + 0.5 * w_.size[0]) / du));
-        const long iv = static_cast<long>(std::floor((r[v] + 0.5 * w_.size[1]) / dv));
-        if (iu < 0 || iu >= w_.nx || iv < 0 || iv >= w_.ny) continue;  // outside the plate: in R, M only
-        p_[static_cast<std::size_t>(iv) * static_cast<std::size_t>(w_.nx) + static_cast<std::size_t>(iu)] +=
-            w_.side * f[a] / cell_area_;
+        // the push shared among the cells (sensor_footprint.hpp; outside the plate: in R, M only)
+        // (the width: the particle's h, at least one cell)
+        const double hu = w_.footprint_map ? std::max(P.h[i], du) : 0.0;
+        const double hv = w_.footprint_map ? std::max(P.h[i], dv) : 0.0;
+        int u0 = 0, v0 = 0;
+        const int nu = sensor::footprint_weights(r[u], hu, -0.5 * w_.size[0], du, w_.nx, wu_, u0);
+        const int nv = sensor::footprint_weights(r[v], hv, -0.5 * w_.size[1], dv, w_.ny, wv_, v0);
+        const double fn = w_.side * f[a] / cell_area_;
+        for (int jv = 0; jv < nv; ++jv) {
+          double* row = p_.data() + static_cast<std::size_t>(v0 + jv) * static_cast<std::size_t>(w_.nx) +
+                        static_cast<std::size_t>(u0);
+          const double fv = fn * wv_[jv];
+          for (int ju = 0; ju < nu; ++ju) row[ju] += fv * wu_[ju];
+        }
       }
       double p_top = -std::numeric_limits<double>::infinity();
       for (std::size_t k = 0; k < p_.size(); ++k) {
@@ -329,6 +342,8 @@ class SensorRecorder {
   }
 
   bool enabled_ = false;
+  static constexpr int kFootprintCells = 128;  // cells per axis a footprint may cover
+  double wu_[kFootprintCells], wv_[kFootprintCells];
 
   bool plots_ = true;  // [output] plots
   std::vector<std::array<double, 2>> outline_;  // the charge's projected end circles (charge_outline)

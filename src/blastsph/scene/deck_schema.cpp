@@ -256,6 +256,7 @@ void parse_wall(const io::DeckTable& root, RunSpec& spec) {
   w.nx = static_cast<int>(t->get_int_or("nx", 1, io::Range::closed(1, 10000)));
   w.ny = static_cast<int>(t->get_int_or("ny", 1, io::Range::closed(1, 10000)));
   w.end_force_fraction = t->get_double_or("end_force_fraction", 0.0, io::Range::closed(0.0, 1.0));
+  w.footprint_map = t->get_choice("map", {"footprint", "cell"}, "footprint") == "footprint";
   const double c = w.center[static_cast<std::size_t>(w.axis)];
   if (c < spec.domain_min[static_cast<std::size_t>(w.axis)] || c > spec.domain_max[static_cast<std::size_t>(w.axis)])
     throw t->error("center", "the wall plane lies outside the [domain] box");

@@ -78,6 +78,10 @@ struct WallSpec {
   double size[2] = {0.0, 0.0};
   double thickness = 0.0;      ///< crossings less than this behind the plane are put back [m]
   int nx = 1, ny = 1;
+  /// Cell pressures from each particle's push spread over its kernel
+  /// footprint (true, `map = "footprint"`) or put into the cell it projects
+  /// into (`map = "cell"`); docs/theory/sensor.md 3.1.
+  bool footprint_map = true;
   /// End condition (docs/deck.md 22): the run stops once the total force has
   /// peaked and fallen below this fraction of its peak; 0 = off.
   double end_force_fraction = 0.0;
