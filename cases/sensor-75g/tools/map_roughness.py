@@ -4,7 +4,10 @@
   rough_median, rough_p90: median and 90th percentile of
       |p_k - mean of its 8 neighbours| / p_k  (0 for a smooth map; a map of
       isolated single-particle spikes gives values near 1 and above);
-  top_to_p99: the largest cell over the 99th percentile of all cells.
+  top_to_p99: the largest cell over the 99th percentile of all cells;
+  mirror_worst: the largest |p - p mirrored| over the three mirrors of the
+      square plate (x -> -x, y -> -y, x <-> y), over the peak cell (the
+      symmetry check of issue 11; meaningful for Phi = 0 only).
 With --against REF (a folder of the same orientation at another
 resolution), also the correlation of the two maps over the cells above 10 %
 in either.
@@ -34,7 +37,9 @@ def roughness(m):
              for dj in (-1, 0, 1) for di in (-1, 0, 1) if (di, dj) != (0, 0)) / 8.0
     sel = m > 0.1 * m.max()
     r = np.abs(m[sel] - nb[sel]) / m[sel]
-    return np.median(r), np.percentile(r, 90), m.max() / np.percentile(m, 99)
+    mirrors = [m[:, ::-1], m[::-1, :], m.T] if m.shape[0] == m.shape[1] else [m[:, ::-1], m[::-1, :]]
+    worst = max(np.abs(m - q).max() for q in mirrors) / m.max()
+    return np.median(r), np.percentile(r, 90), m.max() / np.percentile(m, 99), worst
 
 
 def main(argv):
@@ -45,13 +50,14 @@ def main(argv):
             target = refs
             continue
         target.append(a)
-    print("| run | cells > 10 % | rough_median | rough_p90 | top_to_p99 | max P [GPa] |" +
+    print("| run | cells > 10 % | rough_median | rough_p90 | top_to_p99 | mirror_worst | max P [GPa] |" +
           (" corr with ref |" if refs else ""))
-    print("|---|---:|---:|---:|---:|---:|" + ("---:|" if refs else ""))
+    print("|---|---:|---:|---:|---:|---:|---:|" + ("---:|" if refs else ""))
     for k, run in enumerate(runs):
         m = load(run)
-        med, p90, top = roughness(m)
-        line = f"| {run} | {int((m > 0.1 * m.max()).sum())} | {med:.3f} | {p90:.3f} | {top:.2f} | {m.max() / 1e9:.3f} |"
+        med, p90, top, worst = roughness(m)
+        line = (f"| {run} | {int((m > 0.1 * m.max()).sum())} | {med:.3f} | {p90:.3f} | {top:.2f} | {worst:.3f} | "
+                f"{m.max() / 1e9:.3f} |")
         if refs:
             r = load(refs[k])
             sel = (m > 0.1 * m.max()) | (r > 0.1 * r.max())

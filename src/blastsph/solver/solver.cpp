@@ -283,7 +283,9 @@ void Solver<G, K>::step_leapfrog(double dt) {
       P_.v[i] = v0_[i] + 0.5 * dt * P_.dv[i];
       P_.e[i] = e0_[i] + 0.5 * dt * P_.de[i];
       if (cont) P_.rho[i] = rho0_[i] + 0.5 * dt * P_.drho[i];
-      if (benz) P_.h[i] = h0_[i] + 0.5 * dt * P_.dh[i];
+      // clamped here too, not only before the next rate evaluation: the time
+      // step, the snapshots and the sensor read this h (docs/deck.md, h_max)
+      if (benz) P_.h[i] = physics::clamp_h(h0_[i] + 0.5 * dt * P_.dh[i], cfg_.h_min, cfg_.h_max);
     }
     if (solid_) solid_update(P_, mats_, &s0_, 0.5 * dt, true, dt);
   });
