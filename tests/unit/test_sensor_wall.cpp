@@ -116,18 +116,25 @@ Reflection planar_reflection(const std::string& wall_extra, const std::string& n
   return {sum / tsum, exact.p_star(), sim.solver->energy_error(), sim.solver->wall_reflected()};
 }
 
+// Gas at rest in the 8 x 8 x 8 column of spacing kRestDx, closed on top as
+// well (nothing should move, the pressure stays 1).
+constexpr double kRestDx = 0.01;
+constexpr int kRestN = 8;
+constexpr double kRestL = kRestN * kRestDx;
+ParsedDeck rest_column(const std::string& wall_extra, const std::string& numerics_extra, const char* name) {
+  return parse_run_spec(column_deck(kRestDx, kRestN, kRestL, 0.0, 1.0,
+                                    "[[symmetry_planes]]\naxis = \"z\"\nposition = " + fmt::format("{}", kRestL) +
+                                        "\nside = \"below\"",
+                                    wall_extra, numerics_extra),
+                        name);
+}
+
 }  // namespace
 
 TEST(SensorWall, GasAtRestPushesWithPTimesArea) {
-  const double dx = 0.01;
-  const int n = 8;
-  const double L = n * dx;
-  // closed on top as well: nothing moves, the pressure stays 1
-  ParsedDeck pd = parse_run_spec(
-      column_deck(dx, n, L, 0.0, 1.0,
-                  "[[symmetry_planes]]\naxis = \"z\"\nposition = " + fmt::format("{}", L) + "\nside = \"below\"",
-                  "map = \"cell\""),  // the middle cell is exactly the column's footprint
-      "rest.toml");
+  const double L = kRestL;
+  // the middle cell is exactly the column's footprint with map = "cell"
+  ParsedDeck pd = rest_column("map = \"cell\"", "", "rest.toml");
   ASSERT_TRUE(pd.spec.wall.has_value());
   Simulation<Geom3D> sim(pd.spec);
   sim.solver->initialise();
@@ -202,14 +209,8 @@ TEST(SensorWall, PlanarShockReflectsWithExactPressure) {
 // extrapolated onto them (docs/theory/sensor.md 2.2; Adami, Hu & Adams 2012):
 // the same two checks as the mirror wall, same tolerances.
 TEST(SensorWallBoundaryParticles, GasAtRestStaysAtRest) {
-  const double dx = 0.01;
-  const int n = 8;
-  const double L = n * dx;
-  ParsedDeck pd = parse_run_spec(
-      column_deck(dx, n, L, 0.0, 1.0,
-                  "[[symmetry_planes]]\naxis = \"z\"\nposition = " + fmt::format("{}", L) + "\nside = \"below\"",
-                  "model = \"boundary_particles\""),
-      "rest_bp.toml");
+  const double L = kRestL;
+  ParsedDeck pd = rest_column("model = \"boundary_particles\"", "", "rest_bp.toml");
   ASSERT_EQ(pd.spec.numerics.wall_model, WallModel::boundary_particles);
   Simulation<Geom3D> sim(pd.spec);
   sim.solver->initialise();
@@ -251,14 +252,9 @@ TEST(SensorWallBoundaryParticles, PlanarShockReflectsWithExactPressure) {
 // reflected pressure within 5 % of the exact one; the gas at rest is no
 // longer an exact equilibrium (below).
 TEST(SensorWallBoundaryParticles, CoarserLatticeAtTheCasesRatio) {
-  const double dx = 0.01;
-  const int n = 8;
-  const double L = n * dx;
-  ParsedDeck pd = parse_run_spec(
-      column_deck(dx, n, L, 0.0, 1.0,
-                  "[[symmetry_planes]]\naxis = \"z\"\nposition = " + fmt::format("{}", L) + "\nside = \"below\"",
-                  "model = \"boundary_particles\"\nspacing = " + fmt::format("{}", 1.5 * dx), "h_factor = 2.0"),
-      "rest_bp_coarse.toml");
+  const double L = kRestL;
+  ParsedDeck pd = rest_column("model = \"boundary_particles\"\nspacing = " + fmt::format("{}", 1.5 * kRestDx),
+                              "h_factor = 2.0", "rest_bp_coarse.toml");
   Simulation<Geom3D> sim(pd.spec);
   sim.solver->initialise();
   SensorRecorder<3> sensor(pd.spec);
