@@ -14,6 +14,8 @@ def main():
           "| impulse balance |")
     print("|---|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     for model in ("mirror", "boundary_particles"):
+        if not any(d.startswith(model + "_p") for d in os.listdir(out)):
+            continue  # a model that was not run (MODELS=...): no rows
         for phi, theta in ((0, 0), (15, 0), (22, 0), (27, 64), (45, 0), (45, 90)):
             path = os.path.join(out, f"{model}_p{phi}_t{theta}", "summary.json")
             if not os.path.isfile(path):
