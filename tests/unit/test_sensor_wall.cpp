@@ -269,7 +269,8 @@ TEST(SensorWallBoundaryParticles, CoarserLatticeAtTheCasesRatio) {
     ASSERT_TRUE(sim.solver->step()) << sim.solver->failure().reason;
     double vm = 0.0;
     for (std::size_t i = 0; i < sim.particles.size(); ++i) vm = std::max(vm, norm(sim.particles.v[i]));
-    (s < 100 ? v_first : v_last) = std::max(s < 100 ? v_first : v_last, vm);
+    double& window = s < 100 ? v_first : v_last;
+    window = std::max(window, vm);
   }
   const double vmax = std::max(v_first, v_last);
   const Reflection r = planar_reflection("model = \"boundary_particles\"\nspacing = 0.0075", "h_factor = 2.0");
