@@ -58,6 +58,16 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 set_source_files_properties(${CMAKE_SOURCE_DIR}/src/blastsph/io/checkpoint.cpp
   PROPERTIES INCLUDE_DIRECTORIES "${HDF5_C_INCLUDE_DIRS};${HDF5_INCLUDE_DIRS}")
 target_link_libraries(blastsph_lib PRIVATE ${HDF5_C_LIBRARIES})
+# MPI domain decomposition (docs/parallel.md): only parallel/comm.cpp includes
+# <mpi.h>; without Open MPI the build is serial and every run is one rank
+find_package(MPI COMPONENTS CXX)
+if(MPI_CXX_FOUND)
+  set_property(SOURCE ${CMAKE_SOURCE_DIR}/src/blastsph/parallel/comm.cpp APPEND PROPERTY
+    COMPILE_DEFINITIONS BLASTSPH_HAVE_MPI=1)
+  target_link_libraries(blastsph_lib PRIVATE MPI::MPI_CXX)
+else()
+  message(STATUS "blastsph: MPI not found, building the serial code only")
+endif()
 
 # parametric studies (src/blastsph/study, docs/study.md): samplers, design
 # runner, metamodels; its own library so that only it sees Eigen and OpenTURNS

@@ -47,6 +47,7 @@
 #include "blastsph/core/geometry.hpp"
 #include "blastsph/core/kernel.hpp"
 #include "blastsph/driver/simulation.hpp"
+#include "blastsph/parallel/comm.hpp"
 #include "blastsph/scene/run_spec.hpp"
 #include "blastsph/solver/stage_times.hpp"
 
@@ -238,9 +239,9 @@ Result run_one(long requested, int threads, const Options& o) {
   auto parsed = blastsph::parse_run_spec(sedov_deck(r.n_side, o.h_factor), "<sedov_bench>", 1.0);
   auto sim = std::make_unique<blastsph::Simulation<blastsph::Geom3D>>(std::move(parsed.spec));
   auto& solver = *sim->solver;
+  r.particles = sim->particles.size();  // every rank builds the whole set (docs/parallel.md)
   solver.initialise();
   r.setup_s = std::chrono::duration<double>(Clock::now() - t_setup).count();
-  r.particles = sim->particles.size();
 
   auto fail = [&](const char* when) {
     throw std::runtime_error(std::string("step failed during ") + when + ": " + solver.failure().reason);
@@ -258,9 +259,12 @@ Result run_one(long requested, int threads, const Options& o) {
     r.particle_steps += static_cast<double>(solver.active_count());
   }
   const Usage u1 = usage_now();
+  // MPI: the slowest rank's wall time (the steps end together: dt is a
+  // collective minimum), the CPU time of all ranks
+  r.step_wall_s = blastsph::comm::max(r.step_wall_s);
   const blastsph::StageTimes after = solver.stage_times();
-  r.cpu_s = (u1.user - u0.user) + (u1.sys - u0.sys);
-  r.sys_s = u1.sys - u0.sys;
+  r.cpu_s = blastsph::comm::sum((u1.user - u0.user) + (u1.sys - u0.sys));
+  r.sys_s = blastsph::comm::sum(u1.sys - u0.sys);
   r.minor_faults = u1.minflt - u0.minflt;
   r.psps = r.step_wall_s > 0.0 ? r.particle_steps / r.step_wall_s : 0.0;
   double staged = 0.0;
@@ -276,7 +280,10 @@ Result run_one(long requested, int threads, const Options& o) {
   const auto& ns = solver.neighbours();
   const auto& P = sim->particles;
   const std::size_t active = solver.active_count();
-  r.mean_nb = active ? static_cast<double>(ns.total_pairs()) / static_cast<double>(active) : 0.0;
+  // the lists of the owned particles (MPI: not those of the halo)
+  double owned_pairs = 0.0;
+  for (std::size_t i = 0; i < P.size() && i < ns.size(); ++i) owned_pairs += static_cast<double>(ns.count(i));
+  r.mean_nb = active ? blastsph::comm::sum(owned_pairs) / static_cast<double>(active) : 0.0;
   r.nb_list_bytes = static_cast<double>(ns.bytes());
   double bulk_sum = 0.0;
   r.min_nb = static_cast<std::size_t>(-1);
@@ -293,8 +300,11 @@ Result run_one(long requested, int threads, const Options& o) {
   if (r.min_nb == static_cast<std::size_t>(-1)) r.min_nb = 0;
   r.bulk_nb = r.bulk_count ? bulk_sum / static_cast<double>(r.bulk_count) : 0.0;
 
-  r.hwm_kib = proc_status_kib("VmHWM");
-  r.rss_end_kib = proc_status_kib("VmRSS");
+  // MPI: summed over the ranks (each rank's peak includes building the whole
+  // set before it keeps its share)
+  r.hwm_kib = blastsph::comm::sum(proc_status_kib("VmHWM"));
+  r.rss_end_kib = blastsph::comm::sum(proc_status_kib("VmRSS"));
+  r.rss_base_kib = blastsph::comm::sum(r.rss_base_kib);
   r.peak_bytes_per_particle = (r.hwm_kib - r.rss_base_kib) * 1024.0 / static_cast<double>(r.particles);
   return r;
 }
@@ -302,7 +312,7 @@ Result run_one(long requested, int threads, const Options& o) {
 /// CPU seconds / (wall seconds x threads): about 1 on an idle machine, lower
 /// when other processes take the cores (or threads wait).
 double cpu_share(const Result& r) {
-  return r.step_wall_s > 0.0 ? r.cpu_s / (r.step_wall_s * r.threads) : 0.0;
+  return r.step_wall_s > 0.0 ? r.cpu_s / (r.step_wall_s * r.threads * blastsph::comm::size()) : 0.0;
 }
 /// Particle-steps per CPU second of the process: with 1 thread, about the rate
 /// an idle core would give (less sensitive to other processes than the wall rate).
@@ -315,7 +325,7 @@ std::string csv_header() {
       "min_neighbours,max_neighbours,rss_base_kib,hwm_kib,rss_end_kib,peak_bytes_per_particle,"
       "neighbour_list_bytes,hwm_reset,sim_time";
   for (const char* n : blastsph::StageTimes::names) h += std::string(",stage_") + n + "_s";
-  h += ",stage_other_s,cpu_s,sys_s,cpu_per_thread_wall,particle_steps_per_cpu_s,minor_faults";
+  h += ",stage_other_s,cpu_s,sys_s,cpu_per_thread_wall,particle_steps_per_cpu_s,minor_faults,ranks";
   return h;
 }
 
@@ -330,7 +340,7 @@ std::string csv_row(const Result& r) {
     << (r.hwm_reset ? 1 : 0) << ',' << r.sim_time;
   for (double v : r.stage_s) s << ',' << v;
   s << ',' << r.other_s << ',' << r.cpu_s << ',' << r.sys_s << ',' << cpu_share(r) << ',' << psps_per_cpu(r)
-    << ',' << r.minor_faults;
+    << ',' << r.minor_faults << ',' << blastsph::comm::size();
   return s.str();
 }
 
@@ -392,18 +402,19 @@ void print_row(std::ostream& out, const Result& r) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int bench_main(int argc, char** argv) {
   const Options o = parse_args(argc, argv);
   std::vector<Result> results;
   // with --json the table goes to stderr so stdout stays valid JSON
   std::ostream& table = o.json ? std::cerr : std::cout;
-  if (!o.quiet && o.header) print_table_header(table);
+  const bool root = blastsph::comm::root();  // MPI: rank 0 reports
+  if (!o.quiet && o.header && root) print_table_header(table);
   try {
     for (long n : o.particles)
       for (int t : o.threads) {
         results.push_back(run_one(n, t, o));
-        if (!o.quiet) print_row(table, results.back());
-        if (!o.csv.empty()) {
+        if (!o.quiet && root) print_row(table, results.back());
+        if (!o.csv.empty() && root) {
           const bool fresh = !std::ifstream(o.csv).good();
           std::ofstream f(o.csv, std::ios::app);
           if (!f) throw std::runtime_error("cannot write " + o.csv);
@@ -417,6 +428,13 @@ int main(int argc, char** argv) {
   }
   if (!o.quiet && !results.empty() && !results.front().hwm_reset)
     table << "note: /proc/self/clear_refs not writable; VmHWM is the process peak so far\n";
-  if (o.json) std::cout << json_of(results);
+  if (o.json && blastsph::comm::root()) std::cout << json_of(results);
   return 0;
+}
+
+int main(int argc, char** argv) {
+  blastsph::comm::init(&argc, &argv);  // under mpirun: one domain per rank (docs/parallel.md)
+  const int rc = bench_main(argc, argv);
+  blastsph::comm::finalize();
+  return rc;
 }

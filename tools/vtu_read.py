@@ -1,13 +1,15 @@
 """Reads a blastsph particle snapshot (.vtu) with VTK's own XML reader.
 
 read_vtu(path) -> (points, arrays): points an (N, 3) numpy array, arrays a
-dict of the point-data arrays by name (numpy copies)."""
+dict of the point-data arrays by name (numpy copies). A .pvtu (the pieces of
+an MPI run, docs/parallel.md) is read as one data set, the pieces in rank
+order."""
 import vtk
 from vtk.util.numpy_support import vtk_to_numpy
 
 
 def read_vtu(path):
-    r = vtk.vtkXMLUnstructuredGridReader()
+    r = vtk.vtkXMLPUnstructuredGridReader() if str(path).endswith(".pvtu") else vtk.vtkXMLUnstructuredGridReader()
     r.SetFileName(path)
     r.Update()
     g = r.GetOutput()

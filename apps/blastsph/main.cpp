@@ -3,11 +3,14 @@
 // similitude, docs/theory/underwater.md), gauges and study (parametric
 // studies, docs/study.md) and report (HTML page of a run or study folder).
 #include <iostream>
+#include <string>
 #include <vector>
 
+#include "blastsph/parallel/comm.hpp"
 #include "commands.hpp"
 
-int main(int argc, char** argv) {
+namespace {
+int run(int argc, char** argv) {
   CLI::App app{"blastsph: smoothed particle hydrodynamics for explosions"};
   app.require_subcommand(1);
   std::vector<std::pair<CLI::App*, blastsph::cli::Action>> actions;
@@ -30,4 +33,15 @@ int main(int argc, char** argv) {
   for (auto& [sub, action] : actions)
     if (sub->parsed()) return action();
   return 2;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  // MPI only for `run` started by mpirun (docs/parallel.md); a serial run
+  // never initialises it, and `study` spreads its designs over the
+  // launcher's ranks without it (docs/study.md)
+  if (argc > 1 && std::string(argv[1]) == "run") blastsph::comm::init(&argc, &argv);
+  const int rc = run(argc, argv);
+  blastsph::comm::finalize();
+  return rc;
 }

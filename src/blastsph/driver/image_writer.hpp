@@ -82,6 +82,13 @@ class ImageWriter {
   /// Draws every picture whose time is at or before t (the first step at or
   /// after it: the driver stops the time step on each picture time); `say`
   /// gets one log line per picture.
+  /// Whether a picture is due at t (draw_due would draw one).
+  bool due(double t) const { return next_ < due_.size() && due_[next_].t <= t * (1.0 + 1e-12) + 1e-300; }
+  /// Count the pictures due at t as drawn without drawing them (the MPI ranks
+  /// other than 0, which keep the same stop times, docs/parallel.md).
+  void skip_due(double t) {
+    while (due(t)) ++next_;
+  }
   template <class Say>
   void draw_due(double t, Particles<D>& P, Say&& say) {
     while (next_ < due_.size() && due_[next_].t <= t * (1.0 + 1e-12) + 1e-300) {

@@ -32,6 +32,8 @@
 #include "blastsph/io/plot.hpp"
 #include "blastsph/io/pvd.hpp"
 #include "blastsph/io/snapshot.hpp"
+#include "blastsph/parallel/comm.hpp"
+#include "blastsph/parallel/domain.hpp"
 #include "blastsph/scene/lattice.hpp"
 
 namespace fs = std::filesystem;
@@ -41,6 +43,11 @@ namespace blastsph {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+/// A run that several MPI ranks cannot do yet (docs/parallel.md): exit 2.
+struct MpiUnsupported : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 std::string hms(double s) {
   if (!std::isfinite(s) || s < 0) return "--:--:--";
@@ -96,10 +103,24 @@ template <class G>
 int drive(ParsedDeck& parsed, const RunOptions& opt, const std::string& deck_text, const RestartInput* restart) {
   constexpr int D = G::dim;
   RunSpec& spec = parsed.spec;
+  if (comm::parallel() && (solid::any_strength(spec.materials) || spec.wall))
+    throw MpiUnsupported(fmt::format("{} does not run on several MPI ranks yet (docs/parallel.md); run it on one "
+                                     "rank with OpenMP threads",
+                                     spec.wall ? "a deck with a [wall]" : "a deck with material strength"));
   Simulation<G> sim(spec);  // may throw DeckError: nothing is written yet
   check_output_fields(spec, sim.particles, parsed.deck.root());
   check_image_fields(spec, sim.particles);
   const io::CheckpointData* ck = restart ? &restart->data : nullptr;
+  // MPI (docs/parallel.md): rank 0 writes every file but the snapshot
+  // pieces; the recorders read the particles gathered on rank 0
+  const bool mpi = comm::parallel(), root = comm::root();
+  if (mpi) {
+    if (restart) throw MpiUnsupported("--restart does not run on several MPI ranks yet (docs/parallel.md)");
+    for (const char* key : {"checkpoint_every", "checkpoint_every_wall_s"})
+      if ((std::string(key) == "checkpoint_every" ? spec.output.checkpoint_every : spec.output.checkpoint_every_wall_s) > 0.0)
+        throw parsed.deck.root().optional_table("output").error(
+            key, "checkpoints are not written by MPI runs yet (docs/parallel.md); run on one rank or leave it out");
+  }
   if (ck) {  // refuse a checkpoint whose particles or solver state do not read before the folder is touched
     Particles<D> probe;
     load_particles(*ck, probe);
@@ -107,33 +128,75 @@ int drive(ParsedDeck& parsed, const RunOptions& opt, const std::string& deck_tex
   }
   const fs::path out = restart ? restart->dir
                                : (opt.out_dir.empty() ? fs::path(default_output_dir(opt.deck)) : fs::path(opt.out_dir));
-  // throws OutputFolderError (exit 2)
-  const OutputFolder folder = restart ? OutputFolder(out, OutputFolder::Existing{}) : OutputFolder(out, opt.force);
-  if (!restart)
+  // throws OutputFolderError (exit 2); under MPI rank 0 makes the folder and
+  // tells the others whether it could
+  std::optional<OutputFolder> folder;
+  std::string folder_error;
+  if (root) {
+    try {
+      folder.emplace(restart ? OutputFolder(out, OutputFolder::Existing{}) : OutputFolder(out, opt.force));
+      fs::create_directories(out / "particles");
+    } catch (const OutputFolderError& e) {
+      if (!mpi) throw;
+      folder_error = e.what();
+    }
+  }
+  if (mpi) folder_error = comm::broadcast(folder_error, 0);
+  if (!folder_error.empty()) throw OutputFolderError(folder_error);
+  if (!restart && root)
     parsed.deck.write_resolved((out / "deck.resolved.toml").string(),
                                fmt::format("# blastsph {} (git {}), scale = {}\n", BLASTSPH_VERSION,
                                            git_hash(), opt.scale));
-  std::ofstream log(out / "log.txt", restart ? std::ios::app : std::ios::out);
+  std::ofstream log;
+  if (root) log.open(out / "log.txt", restart ? std::ios::app : std::ios::out);
   auto say = [&](const std::string& line) {
+    if (!root) return;
     log << line << '\n';
     log.flush();
   };
+  auto write_summary = [&](const io::JsonObject& s) {
+    if (root) folder->write_summary(s);
+  };
+  Particles<D> gathered;  // MPI: every rank's particles, on rank 0
+  auto view = [&]() -> Particles<D>& {
+    if (!mpi) return sim.particles;
+    par::gather_particles(sim.particles, gathered);
+    return gathered;
+  };
   const int threads = omp_get_max_threads();
-  say(fmt::format("blastsph {} (git {}); deck {}; geometry {}; {} particles; {} threads", BLASTSPH_VERSION,
-                  git_hash(), spec.deck_file, spec.geometry, sim.particles.size(), threads));
+  say(fmt::format("blastsph {} (git {}); deck {}; geometry {}; {} particles; {} threads; {} MPI rank(s)",
+                  BLASTSPH_VERSION, git_hash(), spec.deck_file, spec.geometry, sim.particles.size(), threads,
+                  comm::size()));
   io::JsonObject summary;
   summary.set("status", "running").set("deck", spec.deck_file).set("geometry", spec.geometry);
   summary.set("particles", static_cast<std::int64_t>(sim.particles.size())).set("threads", threads);
-  folder.write_summary(summary);
+  summary.set("ranks", comm::size());
+  write_summary(summary);
 
   auto& solver = *sim.solver;
   const auto wall0 = Clock::now();
   // a restart also starts from the initial state (the material summary and
   // the front's stations come from it), then takes the checkpoint's
   solver.initialise();
-  summary.set("materials", material_summary(spec, sim.particles));
-  folder.write_summary(summary);
-  FrontRecorder<D> front(spec, sim.particles);
+  // MPI: what each rank holds (docs/parallel.md), in the log
+  auto log_ranks = [&](const char* when) {
+    if (!mpi) return;
+    const double mine[2] = {static_cast<double>(sim.particles.size()),
+                            static_cast<double>(solver.domain_stats().halo)};
+    const std::vector<char> all = comm::allgather(mine, sizeof mine);
+    const double* a = reinterpret_cast<const double*>(all.data());
+    std::string per;
+    for (int r = 0; r < comm::size(); ++r)
+      per += fmt::format("{}{:.0f} (halo {:.0f})", r ? ", " : "", a[2 * r], a[2 * r + 1]);
+    const auto st = solver.domain_stats();
+    say(fmt::format("MPI: {} ranks {}; particles per rank {}; imbalance {:.3f}, {} rebalance(s)", comm::size(), when,
+                    per, st.imbalance, st.rebalances));
+  };
+  log_ranks("at the start");
+  Particles<D>& initial = view();  // rank 0: the whole initial state
+  if (root) summary.set("materials", material_summary(spec, initial));
+  write_summary(summary);
+  FrontRecorder<D> front(spec, initial);  // used on rank 0 only
   const Vec<D> momentum0 = solver.conservation().momentum;  // of the initial state, restart or not
   if (ck) {
     load_particles(*ck, sim.particles);
@@ -142,21 +205,21 @@ int drive(ParsedDeck& parsed, const RunOptions& opt, const std::string& deck_tex
                     solver.steps(), solver.dt()));
     summary.set("restarted_at_step", solver.steps()).set("restarted_at_time", solver.time());
   }
-  if (front.enabled()) {
+  if (front.enabled() && root) {
     summary.set("explosive", front.explosive_json());
-    folder.write_summary(summary);
+    write_summary(summary);
     if (ck) front.resume(out / "front.csv", *ck);
     else {
       front.open(out / "front.csv");
-      front.record(solver.time(), sim.particles);
+      front.record(solver.time(), initial);
     }
   }
   GaugeRecorder<D> gauges(spec);
-  if (gauges.enabled()) {
+  if (gauges.enabled() && root) {
     if (ck) gauges.resume(out, *ck);
     else {
       gauges.open(out);
-      gauges.record(solver.time(), sim.particles);
+      gauges.record(solver.time(), initial);
     }
   }
   SensorRecorder<D> sensor(spec);  // [wall] (docs/theory/sensor.md 3)
@@ -168,28 +231,59 @@ int drive(ParsedDeck& parsed, const RunOptions& opt, const std::string& deck_tex
     }
   }
   ImageWriter<D> images(spec, out);  // [[images]]: the steps also stop on their times
+  // pictures of the gathered particles on rank 0; the others count them
+  auto draw_images = [&] {
+    if (!images.due(solver.time())) return;
+    Particles<D>& all = view();
+    if (root) images.draw_due(solver.time(), all, say);
+    else images.skip_due(solver.time());
+  };
   if (ck) images.set_drawn(static_cast<std::size_t>(ck->integer("run/images_drawn")));
-  else images.draw_due(solver.time(), sim.particles, say);
-  fs::create_directories(out / "particles");
-  io::PvdWriter pvd = ck ? io::PvdWriter(out / "particles.pvd", load_pvd_entries(*ck))
-                         : io::PvdWriter(out / "particles.pvd");
+  else draw_images();
+  std::optional<io::PvdWriter> pvd;
   const bool solid = solid::any_strength(spec.materials);
-  io::CsvWriter energy = ck ? io::CsvWriter(out / "energy.csv", energy_columns<D>(solid),
-                                            static_cast<std::uintmax_t>(ck->integer("records/energy_bytes")),
-                                            static_cast<std::size_t>(ck->integer("records/energy_rows")))
-                            : io::CsvWriter(out / "energy.csv", energy_columns<D>(solid));
+  std::optional<io::CsvWriter> energy;
+  if (root) {
+    if (ck) pvd.emplace(out / "particles.pvd", load_pvd_entries(*ck));
+    else pvd.emplace(out / "particles.pvd");
+    if (ck)
+      energy.emplace(out / "energy.csv", energy_columns<D>(solid),
+                     static_cast<std::uintmax_t>(ck->integer("records/energy_bytes")),
+                     static_cast<std::size_t>(ck->integer("records/energy_rows")));
+    else energy.emplace(out / "energy.csv", energy_columns<D>(solid));
+  }
   int snap = ck ? static_cast<int>(ck->integer("run/snapshots")) : 0;
   // last_good and interrupted states are written even with `vtu = false`:
   // they are what a failed or stopped run keeps (docs/deck.md [output]).
   auto write_snapshot = [&](const std::string& tag, bool always = false) {
-    const std::string rel = fmt::format("particles/{}.vtu", tag);
     if (spec.output.vtu || always) {
-      io::write_snapshot(out / rel, sim.particles, spec.output.fields, solver.time());
-      pvd.add(solver.time(), rel);
+      if (!mpi) {
+        const std::string rel = fmt::format("particles/{}.vtu", tag);
+        io::write_snapshot(out / rel, sim.particles, spec.output.fields, solver.time());
+        pvd->add(solver.time(), rel);
+      } else {  // one piece per rank and the .pvtu that lists them (docs/parallel.md)
+        auto piece = [&](int r) { return fmt::format("{}_r{}.vtu", tag, r); };
+        io::write_snapshot(out / "particles" / piece(comm::rank()), sim.particles, spec.output.fields,
+                           solver.time());
+        comm::barrier();  // every piece is in place before the set names it
+        if (root) {
+          std::vector<std::string> pieces;
+          for (int r = 0; r < comm::size(); ++r) pieces.push_back(piece(r));
+          const std::string rel = fmt::format("particles/{}.pvtu", tag);
+          io::write_snapshot_set(out / rel, sim.particles, spec.output.fields, pieces);
+          pvd->add(solver.time(), rel);
+        }
+      }
     }
-    if (front.enabled()) front.snapshot(solver.time(), sim.particles);
-    energy.row(energy_row(solver, solid));
-    energy.flush();
+    if (front.enabled()) {
+      Particles<D>& all = view();
+      if (root) front.snapshot(solver.time(), all);
+    }
+    const std::vector<double> row = energy_row(solver, solid);  // collective: every rank
+    if (root) {
+      energy->row(row);
+      energy->flush();
+    }
     say(fmt::format("output {} t = {:.6e} s step {} dt = {:.3e} s energy error {:.3e}", tag, solver.time(),
                     solver.steps(), solver.dt(), solver.energy_error()));
   };
@@ -218,9 +312,9 @@ int drive(ParsedDeck& parsed, const RunOptions& opt, const std::string& deck_tex
     c.put("run/particle_steps", particle_steps);
     c.put("run/wall_seconds", wall_now());
     c.put_int("run/images_drawn", static_cast<std::int64_t>(images.drawn()));
-    save_pvd_entries(pvd.entries(), c);
-    c.put_int("records/energy_bytes", static_cast<std::int64_t>(energy.flushed_bytes()));
-    c.put_int("records/energy_rows", static_cast<std::int64_t>(energy.rows()));
+    save_pvd_entries(pvd->entries(), c);
+    c.put_int("records/energy_bytes", static_cast<std::int64_t>(energy->flushed_bytes()));
+    c.put_int("records/energy_rows", static_cast<std::int64_t>(energy->rows()));
     save_particles(sim.particles, c);
     save_solver_state(solver.state(), c);
     if (front.enabled()) front.save(c);
@@ -238,7 +332,15 @@ int drive(ParsedDeck& parsed, const RunOptions& opt, const std::string& deck_tex
     return {};
   };
   bool ok = true;
-  const StopSignal stop;  // SIGINT / SIGTERM: finish the step, write, exit 128 + signal
+  const StopSignal stop_signal;  // SIGINT / SIGTERM: finish the step, write, exit 128 + signal
+  // MPI: a signal seen by any rank stops all of them at the same step
+  struct {
+    const StopSignal& s;
+    bool mpi;
+    int pending() const {
+      return mpi ? static_cast<int>(comm::max(static_cast<std::int64_t>(s.pending()))) : s.pending();
+    }
+  } stop{stop_signal, mpi};
   const double t_end = spec.numerics.t_end;
   bool force_fell = false;  // [wall] end_force_fraction reached (docs/deck.md 22)
   while (!solver.finished() && !stop.pending() && !force_fell) {
@@ -252,12 +354,15 @@ int drive(ParsedDeck& parsed, const RunOptions& opt, const std::string& deck_tex
       break;
     }
     particle_steps += static_cast<double>(solver.active_count());
-    if (front.enabled()) front.record(solver.time(), sim.particles);
-    if (gauges.enabled()) gauges.record(solver.time(), sim.particles);
+    if (front.enabled() || gauges.enabled()) {  // MPI: gathered every step (docs/parallel.md)
+      Particles<D>& all = view();
+      if (root && front.enabled()) front.record(solver.time(), all);
+      if (root && gauges.enabled()) gauges.record(solver.time(), all);
+    }
     if (sensor.enabled() && solver.wall_accelerations())
       sensor.record(solver.time(), sim.particles, *solver.wall_accelerations());
     force_fell = sensor.force_has_fallen();
-    images.draw_due(solver.time(), sim.particles, say);
+    draw_images();
     if (solver.time() >= next_output * (1.0 - 1e-12) || solver.finished() || force_fell) {
       write_snapshot(fmt::format("{:05d}", snap++));
       while (next_output <= solver.time() * (1.0 + 1e-12)) next_output += spec.output.interval;
@@ -278,7 +383,7 @@ int drive(ParsedDeck& parsed, const RunOptions& opt, const std::string& deck_tex
                                              failed, solver.steps(), solver.time(), out.string()));
     }
     const double wall = wall_now();
-    if (!opt.quiet && wall - last_progress >= spec.output.progress_interval) {
+    if (root && !opt.quiet && wall - last_progress >= spec.output.progress_interval) {
       last_progress = wall;
       const double eta = wall / solver.time() * (t_end - solver.time());
       const DtLimiter lim = dt_limiter(sim.particles, spec.materials, spec.numerics.cfl);
@@ -293,9 +398,11 @@ int drive(ParsedDeck& parsed, const RunOptions& opt, const std::string& deck_tex
     say("end condition: " + why);
     summary.set("end_condition", why);
   }
+  log_ranks("at the end");
   const bool interrupted = ok && stop.pending() && !solver.finished() && !force_fell;
-  // before the records are closed: a restart continues from here
-  const std::string checkpoint_error = interrupted ? checkpoint(StopSignal::name(stop.pending())) : "";
+  // before the records are closed: a restart continues from here (one rank only)
+  const std::string checkpoint_error =
+      interrupted ? (mpi ? std::string("no checkpoint under MPI") : checkpoint(StopSignal::name(stop.pending()))) : "";
   const double wall = wall_now();
   summary.set("steps", solver.steps()).set("time", solver.time()).set("wall_seconds", wall);
   summary.set("particle_steps_per_second", wall > 0 ? particle_steps / wall : 0.0);
@@ -314,7 +421,7 @@ int drive(ParsedDeck& parsed, const RunOptions& opt, const std::string& deck_tex
     summary.set("axis_crossings", static_cast<std::int64_t>(solver.axis_crossings()));
     say(fmt::format("axis crossings (real particles reflected back from r < 0): {}", solver.axis_crossings()));
   }
-  if (gauges.enabled()) gauges.finish(spec.title.empty() ? "run" : spec.title);
+  if (gauges.enabled() && root) gauges.finish(spec.title.empty() ? "run" : spec.title);
   if (sensor.enabled()) {
     // impulse against momentum (docs/theory/sensor.md 3): the normal momentum
     // the fluid gained, particles that left the domain included
@@ -329,15 +436,22 @@ int drive(ParsedDeck& parsed, const RunOptions& opt, const std::string& deck_tex
     summary.set("reflected_at_wall", static_cast<std::int64_t>(solver.wall_reflected()));
   }
   if (front.enabled()) {
-    front.close();
+    if (root) front.close();
     summary.set("released_energy", solver.conservation().released);
   }
-  summary.set("mean_neighbours", static_cast<double>(solver.neighbours().total_pairs()) /
-                                     std::max<std::size_t>(1, solver.active_count()));
+  double pairs = static_cast<double>(solver.neighbours().total_pairs());
+  if (mpi) {  // the lists of the owned particles, not those of the halo
+    pairs = 0.0;
+    const auto& ns = solver.neighbours();
+    for (std::size_t i = 0; i < sim.particles.size() && i < ns.size(); ++i) pairs += static_cast<double>(ns.count(i));
+    pairs = comm::sum(pairs);
+  }
+  summary.set("mean_neighbours", pairs / static_cast<double>(std::max<std::size_t>(1, solver.active_count())));
   io::JsonObject& st = summary.object("stage_seconds");
   for (int k = 0; k < StageTimes::count; ++k)
     st.set(StageTimes::names[static_cast<std::size_t>(k)], solver.stage_times().seconds[static_cast<std::size_t>(k)]);
-  if (spec.output.plots) {
+  if (spec.output.plots && root) {
+    if (energy) energy->flush();
     io::plot_csv(out / "energy.csv", out / "energy.png", "time", {"kinetic", "internal", "total"},
                  spec.title.empty() ? "energy" : spec.title, "t [s]", "energy [J]");
     io::plot_csv(out / "energy.csv", out / "energy_error.png", "time", {"relative_error"},
@@ -350,10 +464,11 @@ int drive(ParsedDeck& parsed, const RunOptions& opt, const std::string& deck_tex
     write_snapshot("interrupted", true);
     say("INTERRUPTED: " + reason);
     summary.set("status", "interrupted").set("reason", reason);
-    folder.write_summary(summary);
-    std::cerr << "blastsph: run interrupted: " << reason << "; state written to "
-              << (out / "particles" / "interrupted.vtu").string() << '\n';
-    if (checkpoint_error.empty())
+    write_summary(summary);
+    if (root)
+      std::cerr << "blastsph: run interrupted: " << reason << "; state written to "
+                << (out / "particles" / (mpi ? "interrupted.pvtu" : "interrupted.vtu")).string() << '\n';
+    if (checkpoint_error.empty() && root)
       std::cerr << "blastsph: checkpoint written; continue with: blastsph run --restart " << out.string() << '\n';
     return 128 + sig;
   }
@@ -364,16 +479,17 @@ int drive(ParsedDeck& parsed, const RunOptions& opt, const std::string& deck_tex
     say("FAILED: " + reason);
     summary.set("status", "failed").set("reason", reason);
     if (solver.failure().particle_id >= 0) summary.set("failed_particle_id", solver.failure().particle_id);
-    folder.write_summary(summary);
-    std::cerr << "blastsph: run failed: " << reason << "\nblastsph: last good state written to "
-              << (out / "particles" / "last_good.vtu").string() << '\n';
+    write_summary(summary);
+    if (root)
+      std::cerr << "blastsph: run failed: " << reason << "\nblastsph: last good state written to "
+                << (out / "particles" / (mpi ? "last_good.pvtu" : "last_good.vtu")).string() << '\n';
     return 3;
   }
   say(fmt::format("finished: {} steps, {:.1f} s wall, {:.3e} particle-steps/s, energy error {:.3e}",
                   solver.steps(), wall, particle_steps / wall, solver.energy_error()));
   summary.set("status", "finished");
-  folder.write_summary(summary);
-  if (!opt.quiet)
+  write_summary(summary);
+  if (!opt.quiet && root)
     std::cerr << fmt::format("blastsph: finished {} steps in {:.1f} s; results in {}\n", solver.steps(), wall,
                              out.string());
   return 0;
@@ -499,13 +615,20 @@ int run_deck(const RunOptions& opt) {
     std::cerr << "blastsph: error: cannot restart " << opt.restart << ": " << e.what() << '\n';
     return 2;
   } catch (const io::DeckError& e) {
-    std::cerr << "blastsph: error: " << e.what() << '\n';
+    if (comm::root()) std::cerr << "blastsph: error: " << e.what() << '\n';
     return 2;
   } catch (const OutputFolderError& e) {
-    std::cerr << "blastsph: error: " << e.what() << '\n';
+    if (comm::root()) std::cerr << "blastsph: error: " << e.what() << '\n';
+    return 2;
+  } catch (const MpiUnsupported& e) {
+    if (comm::root()) std::cerr << "blastsph: error: " << e.what() << '\n';
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "blastsph: error: " << e.what() << '\n';
+    std::cerr << "blastsph: error: " << (comm::parallel() ? fmt::format("rank {}: ", comm::rank()) : "") << e.what()
+              << '\n';
+    // one rank may fail alone (a write error) while the others wait in a
+    // collective: end them all
+    if (comm::parallel()) comm::abort(1);
     return 1;
   }
 }

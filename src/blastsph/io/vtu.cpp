@@ -271,4 +271,36 @@ void write_vtu(const std::filesystem::path& file, std::size_t n, int dim,
   guard.armed = false;
 }
 
+void write_pvtu(const std::filesystem::path& file, const std::vector<std::string>& pieces,
+                const std::vector<VtuField>& fields, const std::vector<VtuIntField>& int_fields) {
+  std::string xml = "<?xml version=\"1.0\"?>\n";
+  xml += "<VTKFile type=\"PUnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
+         "header_type=\"UInt64\">\n";
+  xml += "  <PUnstructuredGrid GhostLevel=\"0\">\n";
+  xml += "    <PPointData>\n";
+  for (const auto& f : fields)
+    xml += fmt::format("      <PDataArray type=\"Float64\" Name=\"{}\" NumberOfComponents=\"{}\"/>\n",
+                       xml_escape(f.name), f.vector ? 3 : f.components);
+  for (const auto& f : int_fields)
+    xml += fmt::format("      <PDataArray type=\"Int32\" Name=\"{}\"/>\n", xml_escape(f.name));
+  xml += "    </PPointData>\n";
+  xml += "    <PPoints>\n      <PDataArray type=\"Float64\" NumberOfComponents=\"3\"/>\n    </PPoints>\n";
+  for (const auto& p : pieces) xml += fmt::format("    <Piece Source=\"{}\"/>\n", xml_escape(p));
+  xml += "  </PUnstructuredGrid>\n</VTKFile>\n";
+  std::filesystem::path tmp = file;
+  tmp += fmt::format(".tmp.{}", static_cast<long>(::getpid()));
+  TempGuard guard{tmp};
+  {
+    std::ofstream os(tmp, std::ios::binary | std::ios::trunc);
+    if (!os) throw std::runtime_error("cannot open for writing: " + tmp.string());
+    os << xml;
+    os.close();
+    if (!os) throw std::runtime_error("write failed: " + tmp.string() + ": " + std::strerror(errno));
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, file, ec);
+  if (ec) throw std::runtime_error("cannot rename " + tmp.string() + " to " + file.string() + ": " + ec.message());
+  guard.armed = false;
+}
+
 }  // namespace blastsph::io

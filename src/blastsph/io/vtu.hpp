@@ -57,4 +57,11 @@ void write_vtu(const std::filesystem::path& file, std::size_t n, int dim,
                const double* positions, const std::vector<VtuField>& fields,
                const std::vector<VtuIntField>& int_fields, double time);
 
+/// The parallel set of an MPI run (docs/parallel.md): `file` (.pvtu) lists
+/// the pieces (paths relative to it, one .vtu per rank, written by
+/// write_vtu with the same arrays) and declares their point arrays, so
+/// ParaView reads the set as one data set. Written atomically.
+void write_pvtu(const std::filesystem::path& file, const std::vector<std::string>& pieces,
+                const std::vector<VtuField>& fields, const std::vector<VtuIntField>& int_fields);
+
 }  // namespace blastsph::io

@@ -41,6 +41,10 @@ Solver<G, K>::Solver(Particles<D>& particles, std::vector<Material> materials, N
                                     "(docs/theory/solids.md 11)");
     if (!P_.find_extra(solid::kInitialNames[0])) solid::create_fields(P_);  // if the set-up did not
   }
+  if (comm::parallel() && (solid_ || !cfg_.walls.empty()))
+    throw std::invalid_argument(fmt::format("{} does not run on several MPI ranks yet (docs/parallel.md); "
+                                            "run it on one rank with OpenMP threads",
+                                            solid_ ? "material strength" : "a [wall]"));
   if constexpr (G::axisymmetric) {
     P_.extra_field(rz::hoop_strain_rate_field);
     if (cfg_.rz_formulation == RzFormulation::ring) (void)RingKernelTable::shared();  // build the table now
@@ -59,7 +63,19 @@ double Solver<G, K>::timed(int stage, F&& f) {
 
 template <class G, class K>
 std::size_t Solver<G, K>::active_count() const {
-  return static_cast<std::size_t>(std::count(P_.active.begin(), P_.active.end(), 1));
+  return ranks_sum(static_cast<std::size_t>(std::count(P_.active.begin(), P_.active.end(), 1)));
+}
+
+template <class G, class K>
+void Solver<G, K>::share_failure(bool mine) {
+  if (!comm::parallel()) return;
+  // the lowest rank that has a failure tells the others
+  const double w = comm::min(mine ? static_cast<double>(comm::rank()) : 1e300);
+  if (!(w < comm::size())) return;  // none has one: each keeps its own
+  const int who = static_cast<int>(w);
+  failure_.failed = true;
+  failure_.reason = comm::broadcast(failure_.reason, who);
+  failure_.particle_id = std::stol(comm::broadcast(std::to_string(failure_.particle_id), who));
 }
 
 template <class G, class K>
@@ -97,8 +113,17 @@ bool Solver<G, K>::axis_ghosts() const {
 }
 
 template <class G, class K>
-void Solver<G, K>::add_ghosts() {
+void Solver<G, K>::open_neighbourhood() {
   n_real_ = P_.size();
+  domain_.exchange_halo(P_, kernel::kappa);  // nothing on one rank
+  add_ghosts();
+}
+
+template <class G, class K>
+void Solver<G, K>::add_ghosts() {
+  // mirror ghosts of the owned particles and of the halo (a halo particle's
+  // image can be a neighbour of an owned one); n_real_ is set by the caller
+  ghost_begin_ = P_.size();
   if (axis_ghosts()) {
     std::vector<SymmetryPlane> planes{kAxisPlane};
     planes.insert(planes.end(), cfg_.symmetry_planes.begin(), cfg_.symmetry_planes.end());
@@ -146,14 +171,17 @@ void Solver<G, K>::evaluate_rates(double t) {
   if (solid_) eroded.emplace(P_, true);
   apply_density_h();
   clamp_h();
-  add_ghosts();
-  timed(1, [&] { ns_.build(P_.x, P_.h, P_.active, kernel::kappa); });
+  timed(1, [&] {
+    open_neighbourhood();
+    ns_.build(P_.x, P_.h, P_.active, kernel::kappa);
+  });
   extrapolate_wall(false);
   if (cfg_.density == DensityModel::summation)
     timed(2, [&] {
       if constexpr (G::axisymmetric) stage_summation_density_rz<K>(P_, ns_, cfg_);
       else stage_summation_density<K>(P_, ns_);
-      for (std::size_t g = 0; g < ghost_src_.size(); ++g) P_.rho[n_real_ + g] = P_.rho[ghost_src_[g]];
+      domain_.refresh_halo(P_, &Particles<D>::rho);  // the owners' sums (MPI)
+      for (std::size_t g = 0; g < ghost_src_.size(); ++g) P_.rho[ghost_begin_ + g] = P_.rho[ghost_src_[g]];
       extrapolate_wall(false);
     });
   timed(3, [&] { eos(t); });
@@ -194,14 +222,17 @@ double Solver<G, K>::compute_dt() const {
     dt = std::min(dt, physics::particle_time_step(cfg_.cfl, P_.h[i], P_.c[i], norm(P_.v[i]),
                                                   norm(P_.dv[i]), m.alpha, m.beta, P_.mu_max[i]));
   }
-  return std::min(dt, cfg_.dt_max);
+  return comm::min(std::min(dt, cfg_.dt_max));  // the smallest of all ranks (docs/parallel.md)
 }
 
 template <class G, class K>
 void Solver<G, K>::initialise() {
+  domain_.take_share(P_);  // MPI: every rank built the whole set; keep this rank's part
   evaluate_rates(t_);
-  initial_ = measure(P_, P_.find_extra(solid::kFailed));
-  initial_.released = released_energy(P_, mats_);
+  initial_ = conservation();
+  initial_.removed = 0.0;
+  initial_.removed_mass = 0.0;
+  initial_.removed_momentum = V{};
   dt_next_ = compute_dt();
 }
 
@@ -212,6 +243,15 @@ auto Solver<G, K>::conservation() const -> Conservation<D> {
   c.removed_mass = removed_mass_;
   c.removed_momentum = removed_momentum_;
   c.released = released_energy(P_, mats_);
+  if (comm::parallel()) {  // sums over the ranks
+    std::vector<double> a = {c.mass, c.kinetic, c.internal, c.removed, c.removed_mass, c.released,
+                             c.failed, c.failed_mass, static_cast<double>(c.failed_count)};
+    for (int k = 0; k < D; ++k) a.push_back(c.momentum[k]), a.push_back(c.removed_momentum[k]);
+    comm::sum(a.data(), a.size());
+    c.mass = a[0], c.kinetic = a[1], c.internal = a[2], c.removed = a[3], c.removed_mass = a[4];
+    c.released = a[5], c.failed = a[6], c.failed_mass = a[7], c.failed_count = static_cast<std::size_t>(a[8]);
+    for (int k = 0; k < D; ++k) c.momentum[k] = a[9 + 2 * k], c.removed_momentum[k] = a[10 + 2 * k];
+  }
   return c;
 }
 
@@ -346,7 +386,11 @@ bool Solver<G, K>::check_state(double dt_used) {
     if (!P_.active[i] || good(i)) continue;
     if (bad++ == 0) first = i;
   }
-  if (bad == 0) return true;
+  if (comm::sum(static_cast<std::int64_t>(bad)) == 0) return true;
+  if (bad == 0) {  // another rank has it
+    share_failure(false);
+    return false;
+  }
   const std::size_t i = first;
   failure_ = {true,
               fmt::format("non-finite or non-positive state at step {} (t = {:.6e} s, dt = {:.3e} s): "
@@ -355,19 +399,26 @@ bool Solver<G, K>::check_state(double dt_used) {
                           steps_ + 1, t_ + dt_used, dt_used, P_.id[i], mats_[static_cast<std::size_t>(P_.mat[i])].name,
                           vec_text(P_.x[i]), vec_text(P_.v[i]), P_.rho[i], P_.e[i], P_.p[i], P_.h[i], bad),
               P_.id[i]};
+  share_failure(true);
   return false;
 }
 
 template <class G, class K>
 bool Solver<G, K>::step() {
+  // MPI: particles move to the rank that owns their place on the curve at
+  // the reorder steps (every 20 steps when reordering is off)
+  const int every = cfg_.reorder_every > 0 ? cfg_.reorder_every : (comm::parallel() ? 20 : 0);
+  if (every > 0 && steps_ % every == 0)
+    timed(0, [&] {
+      domain_.migrate(P_);
+      if (cfg_.reorder_every > 0) P_.permute(space_filling_curve_order<D>(P_.x, P_.active));
+    });
   const std::size_t n = P_.size();
   if (v0_.size() != n) {
     v0_.resize(n); rho0_.resize(n); e0_.resize(n); h0_.resize(n);
     // leapfrog never reads x0_ (reflect_crossings skips an empty one)
     x0_.resize(cfg_.integrator == Integrator::leapfrog ? 0 : n);
   }
-  if (cfg_.reorder_every > 0 && steps_ % cfg_.reorder_every == 0)
-    timed(0, [&] { P_.permute(space_filling_curve_order<D>(P_.x, P_.active)); });
   if (!(dt_next_ >= cfg_.dt_min)) {
     // name the particle that sets the step
     double worst = std::numeric_limits<double>::infinity();
@@ -377,7 +428,9 @@ bool Solver<G, K>::step() {
       const double di = P_.h[i] / (P_.c[i] + norm(P_.v[i]));
       if (!(di >= worst)) { worst = di; wi = i; }
     }
-    failure_ = {true,
+    const double worst_all = comm::min(worst);  // collective: every rank calls it
+    const bool mine = std::isfinite(worst) && worst == worst_all;
+    if (n > 0) failure_ = {true,
                 fmt::format("time step collapsed: dt = {:.3e} s < dt_min = {:.3e} s at step {} (t = {:.6e} s); "
                             "smallest h/(c+|v|) at particle id {} material '{}' at x = {} (h = {:.3e}, c = {:.3e}, "
                             "|v| = {:.3e})",
@@ -385,6 +438,7 @@ bool Solver<G, K>::step() {
                             mats_[static_cast<std::size_t>(P_.mat[wi])].name, vec_text(P_.x[wi]), P_.h[wi], P_.c[wi],
                             norm(P_.v[wi])),
                 P_.id[wi]};
+    share_failure(mine);
     return false;
   }
   double dt = std::min(dt_next_, t_stop_ - t_);
@@ -405,7 +459,7 @@ bool Solver<G, K>::step() {
       if (solid_) eroded.emplace(P_, false);
       // the lists of the last evaluation may not match the ghosts any more
       // (h moved in the final kick): rebuild both
-      add_ghosts();
+      open_neighbourhood();
       ns_.build(P_.x, P_.h, P_.active, kernel::kappa);
       if constexpr (G::axisymmetric) stage_shepard_rz<K>(P_, ns_, cfg_);
       else stage_shepard<K>(P_, ns_);
@@ -427,7 +481,9 @@ bool Solver<G, K>::step() {
                                   P_.m[i] * (backup_.e[i] + 0.5 * norm2(backup_.v[i])));
         if (d > dmax) dmax = d, worst = i;
       }
-      failure_ = {true,
+      const double dmax_all = comm::max(dmax);  // collective: every rank calls it
+      const bool mine = dmax >= 0.0 && dmax == dmax_all;
+      if (dmax >= 0.0) failure_ = {true,
                   fmt::format("energy error {:.3e} exceeds energy_error_max = {:.3e} at step {} (t = {:.6e} s); "
                               "largest change of one particle's energy in the step: {:.3e} J, particle id {} "
                               "material '{}' at x = {} (v = {}) rho = {:.6e} e = {:.6e} p = {:.6e}",
@@ -435,6 +491,7 @@ bool Solver<G, K>::step() {
                               mats_[static_cast<std::size_t>(P_.mat[worst])].name, vec_text(P_.x[worst]),
                               vec_text(P_.v[worst]), P_.rho[worst], P_.e[worst], P_.p[worst]),
                   P_.id[worst]};
+      share_failure(mine);
       ok = false;
     }
   }

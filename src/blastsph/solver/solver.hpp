@@ -16,6 +16,7 @@
 #include "blastsph/core/neighbours.hpp"
 #include "blastsph/core/particles.hpp"
 #include "blastsph/materials/material.hpp"
+#include "blastsph/parallel/domain.hpp"
 #include "blastsph/solver/config.hpp"
 #include "blastsph/solver/diagnostics.hpp"
 #include "blastsph/solver/solver_interface.hpp"
@@ -50,11 +51,12 @@ class Solver final : public SolverInterface<G::dim> {
   Conservation<D> conservation() const override;
   /// (E(t) + E_removed - E(0)) / |E(0)|.
   double energy_error() const override;
-  std::size_t deactivated() const override { return deactivated_; }
-  std::size_t reflected() const override { return reflected_; }
-  std::size_t wall_reflected() const override { return wall_reflected_; }
+  // counters summed over the ranks (docs/parallel.md)
+  std::size_t deactivated() const override { return ranks_sum(deactivated_); }
+  std::size_t reflected() const override { return ranks_sum(reflected_); }
+  std::size_t wall_reflected() const override { return ranks_sum(wall_reflected_); }
   V wall_reflection_impulse() const override { return wall_reflection_impulse_; }
-  std::size_t axis_crossings() const override { return axis_crossings_; }
+  std::size_t axis_crossings() const override { return ranks_sum(axis_crossings_); }
   const NeighbourSearch<D>& neighbours() const override { return ns_; }
   const StageTimes& stage_times() const override { return times_; }
   const std::vector<Material>& materials() const { return mats_; }
@@ -63,12 +65,20 @@ class Solver final : public SolverInterface<G::dim> {
   const std::vector<V>* wall_accelerations() const override {
     return cfg_.walls.empty() ? nullptr : &wall_acc_;
   }
+  typename SolverInterface<D>::DomainStats domain_stats() const override {
+    return {domain_.halo_count(), domain_.imbalance(), domain_.rebalances()};
+  }
   SolverState<D> state() const override;
   void restore(const SolverState<D>& s) override;
 
  private:
   void evaluate_rates(double t);  // ghosts, neighbours, density, EOS, rates at time t
+  void open_neighbourhood();  // halo of the other ranks (MPI), then the ghosts
   void add_ghosts();
+  static std::size_t ranks_sum(std::size_t v) {
+    return static_cast<std::size_t>(comm::sum(static_cast<std::int64_t>(v)));
+  }
+  void share_failure(bool mine);  // MPI: the failure record of the rank that has it
   void drop_ghosts();
   double compute_dt() const;
   void deactivate_outside(bool book_step_start);
@@ -99,7 +109,9 @@ class Solver final : public SolverInterface<G::dim> {
   std::size_t reflected_ = 0;
   std::size_t wall_reflected_ = 0;
   std::size_t axis_crossings_ = 0;
-  std::size_t n_real_ = 0;
+  std::size_t n_real_ = 0;       // owned particles: P_[0, n_real_)
+  std::size_t ghost_begin_ = 0;  // mirror ghosts from here on (after the halo)
+  par::Domain<D> domain_;        // MPI domain decomposition (docs/parallel.md)
   std::vector<uint32_t> ghost_src_;
   // rigid wall (cfg_.walls): its ghosts start at wall_begin_; wall_acc_ is the
   // acceleration they give each real particle (docs/theory/sensor.md 2)

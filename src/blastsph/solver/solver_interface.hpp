@@ -43,6 +43,15 @@ class SolverInterface {
   /// (should stay 0); always 0 in other geometries.
   virtual std::size_t axis_crossings() const { return 0; }
   virtual std::size_t active_count() const = 0;
+  /// MPI (docs/parallel.md): this rank's halo size after the last rate
+  /// evaluation, the load imbalance (max / mean - 1) and the number of
+  /// rebalances so far; zeros on one rank.
+  struct DomainStats {
+    std::size_t halo = 0;
+    double imbalance = 0.0;
+    int rebalances = 0;
+  };
+  virtual DomainStats domain_stats() const { return {}; }
   virtual const NeighbourSearch<D>& neighbours() const = 0;
   virtual const StageTimes& stage_times() const = 0;
   virtual const NumericsConfig& config() const = 0;

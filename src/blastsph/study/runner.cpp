@@ -44,6 +44,9 @@ pid_t start_design(const StudySpec& spec, const StudyFolder& folder, std::size_t
                                    fmt::format("{}", spec.scale),
                                    "-q"};
   const std::string log = folder.log(k).string();
+  // a design run is one process even when the study runs under mpirun: it
+  // must not join the launcher's MPI job (parallel/comm.hpp)
+  ::setenv("BLASTSPH_NO_MPI", "1", 1);
   const pid_t parent = ::getpid();
   std::fflush(nullptr);
   const pid_t pid = ::fork();
