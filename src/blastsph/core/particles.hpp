@@ -65,9 +65,26 @@ struct Particles {
   /// in 3D than a full copy.
   void copy_varying_from(Particles& src) {
     visit_fields(*this, src, [](const char* name, FieldRole, auto& dst, auto& from) {
-      if (!constant_field(name)) dst = from;
+      if (!constant_field(name)) parallel_assign(dst, from);
     });
-    extra = src.extra;
+    extra.resize(src.extra.size());
+    for (std::size_t k = 0; k < extra.size(); ++k) {
+      extra[k].first = src.extra[k].first;
+      parallel_assign(extra[k].second, src.extra[k].second);
+    }
+  }
+
+  /// dst = src, the elements copied by the OpenMP threads (the step's
+  /// roll-back copy is a serial part of every step otherwise,
+  /// docs/performance.md).
+  template <class T>
+  static void parallel_assign(std::vector<T>& dst, const std::vector<T>& src) {
+    dst.resize(src.size());
+    const auto n = static_cast<std::ptrdiff_t>(src.size());
+    T* d = dst.data();
+    const T* s = src.data();
+#pragma omp parallel for schedule(static) if (n > 65536)
+    for (std::ptrdiff_t i = 0; i < n; ++i) d[i] = s[i];
   }
 
   /// Resize every field to n (new entries value-initialised).

@@ -15,7 +15,7 @@ namespace blastsph {
 template <class K, int D>
 void stage_summation_density(Particles<D>& P, const NeighbourSearch<D>& ns) {
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(P.size());
-#pragma omp parallel for schedule(dynamic, 256) if (n > kOmpMinParticles)
+#pragma omp parallel for schedule(guided, 256) if (n > kOmpMinParticles)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     if (!P.active[i]) continue;
     double rho = P.m[i] * K::w(0.0, P.h[i]);

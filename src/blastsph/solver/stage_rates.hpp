@@ -59,7 +59,10 @@ void stage_rates(Particles<G::dim>& P, const NeighbourSearch<G::dim>& ns,
     pr[j] = P.p[j] / (P.rho[j] * P.rho[j]);
     mr[j] = P.m[j] / P.rho[j];
   }
-#pragma omp parallel for schedule(dynamic, 256) if (n > kOmpMinParticles)
+  // guided: each thread starts on a long run of consecutive (curve-ordered)
+  // particles, so the two threads' neighbour reads stay apart in memory;
+  // faster than dynamic chunks of 256 on 2 threads (bench/RESULTS.md)
+#pragma omp parallel for schedule(guided, 256) if (n > kOmpMinParticles)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     if (!P.active[i]) continue;
     const Vec<D> xi = P.x[i], vi = P.v[i];
