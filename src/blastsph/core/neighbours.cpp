@@ -29,13 +29,25 @@ void bounding_box(const std::vector<Vec<D>>& x, const std::vector<uint32_t>& ids
 
 template <int D>
 void NeighbourSearch<D>::build(const std::vector<Vec<D>>& x, const std::vector<double>& h,
-                               const std::vector<int32_t>& active, double kappa) {
+                               const std::vector<int32_t>& active, double kappa, bool store_lists) {
   const std::size_t n = x.size();
+  n_ = n;
+  store_ = store_lists;
+  xq_ = &x;
+  hq_ = &h;
+  aq_ = &active;
+  kappa_ = kappa;
   n_levels_ = 0;
-  ends_.assign(n, 0);
   total_pairs_ = 0;
+  if (!store_) {  // give the lists' memory back (docs/performance.md)
+    std::vector<uint32_t>().swap(ends_);
+    std::vector<std::vector<uint32_t>>().swap(block_lists_);
+    std::vector<const uint32_t*>().swap(block_data_);
+  } else {
+    ends_.assign(n, 0);
+  }
   constexpr std::size_t block = kBlock;
-  const std::size_t nblocks = (n + block - 1) / block;
+  const std::size_t nblocks = store_ ? (n + block - 1) / block : 0;
   if (block_lists_.size() < nblocks) block_lists_.resize(nblocks);
   block_data_.assign(nblocks, nullptr);
   for (std::size_t b = 0; b < nblocks; ++b) block_data_[b] = block_lists_[b].data();
@@ -105,6 +117,8 @@ void NeighbourSearch<D>::build(const std::vector<Vec<D>>& x, const std::vector<d
     }
   }
 
+  if (!store_) return;  // the stages query on the fly (neighbours())
+
   // --- query, in blocks so that the list order is independent of threads
   auto& block_lists = block_lists_;
 #pragma omp parallel for schedule(dynamic, 4) if (nblocks > 4)
@@ -117,57 +131,7 @@ void NeighbourSearch<D>::build(const std::vector<Vec<D>>& x, const std::vector<d
     std::size_t used = 0;
     const std::size_t i0 = b * block, i1 = std::min(n, i0 + block);
     for (std::size_t i = i0; i < i1; ++i) {
-      if (active[i]) {
-        const Vec<D> xi = x[i];
-        const double hi = h[i];
-        for (std::size_t l = 0; l < n_levels_; ++l) {
-          const Level& L = levels_[l];
-          const double R = kappa * 0.5 * (hi + L.h_max);
-          int lo[D], up[D];
-          bool empty = false;
-          for (int k = 0; k < D; ++k) {
-            const double a = (xi[k] - R - L.origin[k]) / L.cell;
-            const double c = (xi[k] + R - L.origin[k]) / L.cell;
-            lo[k] = static_cast<int>(std::floor(std::max(a, -1.0)));
-            up[k] = static_cast<int>(std::floor(std::min(c, static_cast<double>(L.dims[k]))));
-            lo[k] = std::max(lo[k], 0);
-            up[k] = std::min(up[k], L.dims[k] - 1);
-            if (lo[k] > up[k]) empty = true;
-          }
-          if (empty) continue;
-          // iterate the D-dimensional cell range; innermost over dim 0
-          int idx[D];
-          for (int k = 0; k < D; ++k) idx[k] = lo[k];
-          for (;;) {
-            std::size_t row = 0;
-            for (int k = D - 1; k >= 1; --k)
-              row = row * static_cast<std::size_t>(L.dims[k]) + static_cast<std::size_t>(idx[k]);
-            row *= static_cast<std::size_t>(L.dims[0]);
-            const uint32_t s = L.cell_start[row + static_cast<std::size_t>(lo[0])];
-            const uint32_t e = L.cell_start[row + static_cast<std::size_t>(up[0]) + 1];
-            // branch-free compaction: every candidate is written, and the
-            // end moves on only for a neighbour (about a quarter of them, an
-            // unpredictable branch otherwise); same order as a push_back
-            std::size_t kk = used;
-            if (kk + (e - s) > out.size()) out.resize(std::max(out.size() + out.size() / 4, kk + (e - s) + 2048));
-            uint32_t* o = out.data();
-            for (uint32_t a = s; a < e; ++a) {
-              const double r2 = norm2(xi - L.xs[a]);
-              const double rc = kappa * 0.5 * (hi + L.hs[a]);
-              const uint32_t pa = L.particles[a];
-              o[kk] = pa;
-              kk += static_cast<std::size_t>((r2 < rc * rc) & (pa != i));
-            }
-            used = kk;
-            int k = 1;
-            for (; k < D; ++k) {
-              if (++idx[k] <= up[k]) break;
-              idx[k] = lo[k];
-            }
-            if (k == D) break;
-          }
-        }
-      }
+      if (active[i]) used = query(i, out, used);
       ends_[i] = static_cast<uint32_t>(used);  // local to the block
     }
     if (out.size() > used + used / 2 + 4096) {
@@ -177,6 +141,81 @@ void NeighbourSearch<D>::build(const std::vector<Vec<D>>& x, const std::vector<d
     block_data_[b] = out.data();
   }
   for (std::size_t b = 0; b < nblocks; ++b) total_pairs_ += ends_[std::min(n, (b + 1) * block) - 1];
+}
+
+template <int D>
+std::size_t NeighbourSearch<D>::query(std::size_t i, std::vector<uint32_t>& out, std::size_t used) const {
+  const Vec<D> xi = (*xq_)[i];
+  const double hi = (*hq_)[i];
+  const double kappa = kappa_;
+  for (std::size_t l = 0; l < n_levels_; ++l) {
+    const Level& L = levels_[l];
+    const double R = kappa * 0.5 * (hi + L.h_max);
+    int lo[D], up[D];
+    bool empty = false;
+    for (int k = 0; k < D; ++k) {
+      const double a = (xi[k] - R - L.origin[k]) / L.cell;
+      const double c = (xi[k] + R - L.origin[k]) / L.cell;
+      lo[k] = static_cast<int>(std::floor(std::max(a, -1.0)));
+      up[k] = static_cast<int>(std::floor(std::min(c, static_cast<double>(L.dims[k]))));
+      lo[k] = std::max(lo[k], 0);
+      up[k] = std::min(up[k], L.dims[k] - 1);
+      if (lo[k] > up[k]) empty = true;
+    }
+    if (empty) continue;
+    // iterate the D-dimensional cell range; innermost over dim 0
+    int idx[D];
+    for (int k = 0; k < D; ++k) idx[k] = lo[k];
+    for (;;) {
+      std::size_t row = 0;
+      for (int k = D - 1; k >= 1; --k)
+        row = row * static_cast<std::size_t>(L.dims[k]) + static_cast<std::size_t>(idx[k]);
+      row *= static_cast<std::size_t>(L.dims[0]);
+      const uint32_t s = L.cell_start[row + static_cast<std::size_t>(lo[0])];
+      const uint32_t e = L.cell_start[row + static_cast<std::size_t>(up[0]) + 1];
+      // branch-free compaction: every candidate is written, and the end
+      // moves on only for a neighbour (about a quarter of them, an
+      // unpredictable branch otherwise); same order as a push_back
+      std::size_t kk = used;
+      if (kk + (e - s) > out.size()) out.resize(std::max(out.size() + out.size() / 4, kk + (e - s) + 2048));
+      uint32_t* o = out.data();
+      for (uint32_t a = s; a < e; ++a) {
+        const double r2 = norm2(xi - L.xs[a]);
+        const double rc = kappa * 0.5 * (hi + L.hs[a]);
+        const uint32_t pa = L.particles[a];
+        o[kk] = pa;
+        kk += static_cast<std::size_t>((r2 < rc * rc) & (pa != i));
+      }
+      used = kk;
+      int k = 1;
+      for (; k < D; ++k) {
+        if (++idx[k] <= up[k]) break;
+        idx[k] = lo[k];
+      }
+      if (k == D) break;
+    }
+  }
+  return used;
+}
+
+template <int D>
+std::size_t NeighbourSearch<D>::count(std::size_t i) const {
+  if (store_) return static_cast<std::size_t>(end(i) - begin(i));
+  // after the evaluation the store may be shorter (ghosts dropped) and h
+  // moved on: a count for statistics, over the particles still there
+  if (i >= n_ || i >= xq_->size() || !(*aq_)[i]) return 0;
+  static thread_local std::vector<uint32_t> scratch;
+  return query(i, scratch, 0);
+}
+
+template <int D>
+std::size_t NeighbourSearch<D>::total_pairs() const {
+  if (store_) return total_pairs_;
+  std::size_t t = 0;
+  const auto n = static_cast<std::ptrdiff_t>(n_);
+#pragma omp parallel for reduction(+ : t) schedule(dynamic, 512)
+  for (std::ptrdiff_t i = 0; i < n; ++i) t += count(static_cast<std::size_t>(i));
+  return t;
 }
 
 template <int D>

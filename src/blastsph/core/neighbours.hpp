@@ -14,6 +14,11 @@
 /// block the lists are contiguous, CSR-like, with per-particle local ends.
 /// Their order depends only on positions, never on the number of threads, so
 /// results are reproducible.
+/// Without stored lists (build(..., false), for a step with one pair pass)
+/// only the grids are built, and neighbours(i, scratch) runs the same query
+/// for i into the caller's scratch: the same neighbours in the same order, so
+/// the same results, without ~4 bytes per pair of memory
+/// (docs/performance.md).
 #include <cstdint>
 #include <vector>
 
@@ -31,6 +36,7 @@ class NeighbourSearch {
     if (this == &o) return *this;
     levels_ = o.levels_; n_levels_ = o.n_levels_; members_ = o.members_;
     ends_ = o.ends_; total_pairs_ = o.total_pairs_; block_lists_ = o.block_lists_;
+    n_ = o.n_; store_ = o.store_; xq_ = o.xq_; hq_ = o.hq_; aq_ = o.aq_; kappa_ = o.kappa_;
     block_data_.resize(o.block_data_.size());
     for (std::size_t b = 0; b < block_data_.size(); ++b) block_data_[b] = block_lists_[b].data();
     return *this;
@@ -39,21 +45,41 @@ class NeighbourSearch {
   NeighbourSearch& operator=(NeighbourSearch&&) noexcept = default;
 
   /// Build the neighbour lists of all active particles (inactive ones get
-  /// empty lists and appear in no list).
+  /// empty lists and appear in no list); with store_lists = false only the
+  /// grids. x, h and active must stay as they are (same vectors, same
+  /// values) while the neighbours are used.
   void build(const std::vector<Vec<D>>& x, const std::vector<double>& h,
-             const std::vector<int32_t>& active, double kappa);
+             const std::vector<int32_t>& active, double kappa, bool store_lists = true);
+
+  /// The neighbours of i as a range: its stored list, or a fresh query
+  /// written into `scratch` (one per thread) when the lists are not stored.
+  struct Range {
+    const uint32_t* first;
+    const uint32_t* last;
+    const uint32_t* begin() const { return first; }
+    const uint32_t* end() const { return last; }
+  };
+  Range neighbours(std::size_t i, std::vector<uint32_t>& scratch) const {
+    if (store_) return {begin(i), end(i)};
+    if (!(*aq_)[i]) return {nullptr, nullptr};
+    const std::size_t n = query(i, scratch, 0);
+    return {scratch.data(), scratch.data() + n};
+  }
+  bool stored() const { return store_; }
 
   /// Particles per storage block (a power of two).
   static constexpr std::size_t kBlockBits = 9, kBlock = std::size_t{1} << kBlockBits;
 
-  std::size_t size() const { return ends_.size(); }
-  /// Neighbours of i: [begin(i), end(i)) inside the list of i's block.
+  std::size_t size() const { return n_; }
+  /// Stored lists only: the neighbours of i, [begin(i), end(i)) inside the
+  /// list of i's block.
   const uint32_t* begin(std::size_t i) const {
     return block_data_[i >> kBlockBits] + ((i & (kBlock - 1)) ? ends_[i - 1] : 0u);
   }
   const uint32_t* end(std::size_t i) const { return block_data_[i >> kBlockBits] + ends_[i]; }
-  std::size_t count(std::size_t i) const { return static_cast<std::size_t>(end(i) - begin(i)); }
-  std::size_t total_pairs() const { return total_pairs_; }
+  /// Without stored lists these two run the query (statistics, not stages).
+  std::size_t count(std::size_t i) const;
+  std::size_t total_pairs() const;
   /// Number of levels used in the last build (diagnostic).
   int levels() const { return static_cast<int>(n_levels_); }
   /// Bytes held by the lists and grids.
@@ -79,6 +105,15 @@ class NeighbourSearch {
   // reused instead of being allocated (and page-faulted) again every step
   std::vector<std::vector<uint32_t>> block_lists_;
   std::vector<const uint32_t*> block_data_;  // block_lists_[b].data()
+  // the inputs of the last build, for the queries without stored lists
+  std::size_t n_ = 0;
+  bool store_ = true;
+  const std::vector<Vec<D>>* xq_ = nullptr;
+  const std::vector<double>* hq_ = nullptr;
+  const std::vector<int32_t>* aq_ = nullptr;
+  double kappa_ = 0.0;
+  /// Append the neighbours of active particle i to out[used, ...); returns the new end.
+  std::size_t query(std::size_t i, std::vector<uint32_t>& out, std::size_t used) const;
 };
 
 /// Brute-force reference with the same criterion (tests only): sorted lists.

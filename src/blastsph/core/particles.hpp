@@ -58,14 +58,15 @@ struct Particles {
     return s == "mass" || s == "dx0" || s == "material" || s == "id";
   }
 
-  /// Copy every field that a step may change from `src` (the extras
-  /// included); the constant ones (constant_field) are left as they are, so
-  /// a backup made with this holds them empty. Used for the step's roll-back
-  /// copy (docs/performance.md), which then costs 28 bytes per particle less
-  /// in 3D than a full copy.
-  void copy_varying_from(Particles& src) {
-    visit_fields(*this, src, [](const char* name, FieldRole, auto& dst, auto& from) {
-      if (!constant_field(name)) parallel_assign(dst, from);
+  /// Copy the state that a step changes from `src` (the extras included):
+  /// neither the constant fields (constant_field) nor the rates
+  /// (FieldRole::rate), which the copy leaves as they are. Used for the
+  /// step's roll-back copy and its restore (docs/performance.md): the
+  /// restored particles get their rates evaluated again, so the copy need
+  /// not hold them, 84 bytes per particle less in 3D than a full copy.
+  void copy_state_from(Particles& src) {
+    visit_fields(*this, src, [](const char* name, FieldRole role, auto& dst, auto& from) {
+      if (!constant_field(name) && role != FieldRole::rate) parallel_assign(dst, from);
     });
     extra.resize(src.extra.size());
     for (std::size_t k = 0; k < extra.size(); ++k) {

@@ -161,6 +161,16 @@ void Solver<G, K>::reflect_all() {
 }
 
 template <class G, class K>
+bool Solver<G, K>::store_lists() const {
+  // one pair pass per evaluation (Cartesian fluid, continuity density): the
+  // rates stage queries each particle's neighbours itself and no lists are
+  // kept, ~4 bytes per pair less (docs/performance.md); every other set-up
+  // reads the lists more than once (summation density then rates, the solid
+  // stage, the wall's extrapolation, the rz stages)
+  return G::axisymmetric || cfg_.density != DensityModel::continuity || solid_ || !cfg_.walls.empty();
+}
+
+template <class G, class K>
 void Solver<G, K>::drop_ghosts() {
   if (P_.size() != n_real_) P_.resize(n_real_);
 }
@@ -173,7 +183,7 @@ void Solver<G, K>::evaluate_rates(double t) {
   clamp_h();
   timed(1, [&] {
     open_neighbourhood();
-    ns_.build(P_.x, P_.h, P_.active, kernel::kappa);
+    ns_.build(P_.x, P_.h, P_.active, kernel::kappa, store_lists());
   });
   extrapolate_wall(false);
   if (cfg_.density == DensityModel::summation)
@@ -443,7 +453,7 @@ bool Solver<G, K>::step() {
   }
   double dt = std::min(dt_next_, t_stop_ - t_);
   if (t_stop_ - t_ - dt < 1e-9 * dt) dt = t_stop_ - t_;
-  backup_.copy_varying_from(P_);  // the roll-back copy, without the constant fields
+  backup_.copy_state_from(P_);  // the roll-back copy, without the constant fields and the rates
   const std::size_t deact_before = deactivated_;
   const std::size_t refl_before = reflected_;
   const std::size_t wall_refl_before = wall_reflected_;
@@ -460,7 +470,7 @@ bool Solver<G, K>::step() {
       // the lists of the last evaluation may not match the ghosts any more
       // (h moved in the final kick): rebuild both
       open_neighbourhood();
-      ns_.build(P_.x, P_.h, P_.active, kernel::kappa);
+      ns_.build(P_.x, P_.h, P_.active, kernel::kappa, G::axisymmetric);  // one pass: no lists but in rz
       if constexpr (G::axisymmetric) stage_shepard_rz<K>(P_, ns_, cfg_);
       else stage_shepard<K>(P_, ns_);
       drop_ghosts();
@@ -496,7 +506,12 @@ bool Solver<G, K>::step() {
     }
   }
   if (!ok) {
-    P_.copy_varying_from(backup_);  // m, dx0, mat, id: no step changes them
+    P_.copy_state_from(backup_);  // m, dx0, mat, id: no step changes them
+    // the copy does not hold the rates: evaluate them at the restored state
+    // (the last good state is written with them), then restore the state
+    // again, which the evaluation touches (summation density, density h)
+    evaluate_rates(t_);
+    P_.copy_state_from(backup_);
     deactivated_ = deact_before;
     reflected_ = refl_before;
     wall_reflected_ = wall_refl_before;

@@ -80,6 +80,7 @@ class Solver final : public SolverInterface<G::dim> {
   }
   void share_failure(bool mine);  // MPI: the failure record of the rank that has it
   void drop_ghosts();
+  bool store_lists() const;  // whether the neighbour search keeps its lists
   double compute_dt() const;
   void deactivate_outside(bool book_step_start);
   bool check_state(double dt_used);

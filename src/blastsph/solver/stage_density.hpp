@@ -18,8 +18,10 @@ void stage_summation_density(Particles<D>& P, const NeighbourSearch<D>& ns) {
 #pragma omp parallel for schedule(guided, 256) if (n > kOmpMinParticles)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     if (!P.active[i]) continue;
+    static thread_local std::vector<uint32_t> nb;  // the query's scratch (unstored lists)
     double rho = P.m[i] * K::w(0.0, P.h[i]);
-    for (const uint32_t* it = ns.begin(i); it != ns.end(i); ++it) {
+    const auto nbr = ns.neighbours(i, nb);  // stored list or a fresh query
+    for (const uint32_t* it = nbr.begin(); it != nbr.end(); ++it) {
       const uint32_t j = *it;
       rho += P.m[j] * K::w(norm(P.x[i] - P.x[j]), 0.5 * (P.h[i] + P.h[j]));
     }
@@ -34,9 +36,11 @@ void stage_shepard(Particles<D>& P, const NeighbourSearch<D>& ns) {
 #pragma omp parallel for schedule(dynamic, 256) if (n > kOmpMinParticles)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     if (!P.active[i]) continue;
+    static thread_local std::vector<uint32_t> nb;  // the query's scratch (unstored lists)
     physics::ShepardSums s;
     s.add(P.m[i], P.rho[i], K::w(0.0, P.h[i]));
-    for (const uint32_t* it = ns.begin(i); it != ns.end(i); ++it) {
+    const auto nbr = ns.neighbours(i, nb);  // stored list or a fresh query
+    for (const uint32_t* it = nbr.begin(); it != nbr.end(); ++it) {
       const uint32_t j = *it;
       if (P.mat[j] != P.mat[i]) continue;
       s.add(P.m[j], P.rho[j], K::w(norm(P.x[i] - P.x[j]), 0.5 * (P.h[i] + P.h[j])));

@@ -65,13 +65,15 @@ void stage_rates(Particles<G::dim>& P, const NeighbourSearch<G::dim>& ns,
 #pragma omp parallel for schedule(guided, 256) if (n > kOmpMinParticles)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     if (!P.active[i]) continue;
+    static thread_local std::vector<uint32_t> nb;  // the query's scratch (unstored lists)
     const Vec<D> xi = P.x[i], vi = P.v[i];
     const double hi = P.h[i], rhoi = P.rho[i], ci = P.c[i];
     const double pri = pr[i];
     const Material& mi = mats[static_cast<std::size_t>(P.mat[i])];
     Vec<D> acc{}, acc_wall{};
     double cont = 0.0, de = 0.0, mu_max = 0.0;
-    for (const uint32_t* it = ns.begin(i); it != ns.end(i); ++it) {
+    const auto nbr = ns.neighbours(i, nb);  // stored list or a fresh query
+    for (const uint32_t* it = nbr.begin(); it != nbr.end(); ++it) {
       const uint32_t j = *it;
       const Vec<D> xij = xi - P.x[j];
       const double r2 = norm2(xij);
