@@ -95,6 +95,7 @@ struct Result {
   double sim_time = 0.0;
   std::vector<double> stage_s;  // StageTimes::count entries
   double other_s = 0.0;
+  double pair_evaluations = 0.0;  // of the rates stage over the timed steps (all ranks)
   double cpu_s = 0.0;      // user + system CPU seconds of the process during the timed steps
   double sys_s = 0.0;      // of which system
   long minor_faults = 0;   // minor page faults during the timed steps
@@ -274,6 +275,7 @@ Result run_one(long requested, int threads, const Options& o) {
     staged += r.stage_s.back();
   }
   r.other_s = r.step_wall_s - staged;
+  r.pair_evaluations = blastsph::comm::sum(after.pair_evaluations - before.pair_evaluations);
   r.sim_time = solver.time();
 
   // neighbour statistics of the lists built in the last step
@@ -325,7 +327,7 @@ std::string csv_header() {
       "min_neighbours,max_neighbours,rss_base_kib,hwm_kib,rss_end_kib,peak_bytes_per_particle,"
       "neighbour_list_bytes,hwm_reset,sim_time";
   for (const char* n : blastsph::StageTimes::names) h += std::string(",stage_") + n + "_s";
-  h += ",stage_other_s,cpu_s,sys_s,cpu_per_thread_wall,particle_steps_per_cpu_s,minor_faults,ranks";
+  h += ",stage_other_s,cpu_s,sys_s,cpu_per_thread_wall,particle_steps_per_cpu_s,minor_faults,ranks,pair_evaluations";
   return h;
 }
 
@@ -340,7 +342,7 @@ std::string csv_row(const Result& r) {
     << (r.hwm_reset ? 1 : 0) << ',' << r.sim_time;
   for (double v : r.stage_s) s << ',' << v;
   s << ',' << r.other_s << ',' << r.cpu_s << ',' << r.sys_s << ',' << cpu_share(r) << ',' << psps_per_cpu(r)
-    << ',' << r.minor_faults << ',' << blastsph::comm::size();
+    << ',' << r.minor_faults << ',' << blastsph::comm::size() << ',' << r.pair_evaluations;
   return s.str();
 }
 
@@ -370,7 +372,8 @@ std::string json_of(const std::vector<Result>& rs) {
     s << "\"other\": " << r.other_s << "}, \"cpu_seconds\": " << r.cpu_s
       << ", \"system_seconds\": " << r.sys_s << ", \"cpu_per_thread_wall\": " << cpu_share(r)
       << ", \"particle_steps_per_cpu_second\": " << psps_per_cpu(r)
-      << ", \"minor_faults\": " << r.minor_faults << "}" << (a + 1 < rs.size() ? "," : "") << "\n";
+      << ", \"minor_faults\": " << r.minor_faults << ", \"pair_evaluations\": " << r.pair_evaluations << "}"
+      << (a + 1 < rs.size() ? "," : "") << "\n";
   }
   s << "]\n";
   return s.str();

@@ -23,13 +23,15 @@
 #include "blastsph/physics/momentum.hpp"
 #include "blastsph/physics/smoothing_length.hpp"
 #include "blastsph/solver/config.hpp"
+#include "blastsph/solver/stage_rates_blocks.hpp"
 
 namespace blastsph {
 
 /// `wall_acc` (may be null): per real particle, the part of its acceleration
 /// due to the ghosts P[wall_begin, ...) of a rigid wall (docs/theory/sensor.md 2).
+/// Returns the number of pair evaluations (StageTimes::pair_evaluations).
 template <class G, class K>
-void stage_rates(Particles<G::dim>& P, const NeighbourSearch<G::dim>& ns,
+std::size_t stage_rates(Particles<G::dim>& P, const NeighbourSearch<G::dim>& ns,
                  const std::vector<Material>& mats, const NumericsConfig& cfg, std::size_t n_real,
                  std::vector<Vec<G::dim>>* wall_acc = nullptr,
                  std::size_t wall_begin = std::numeric_limits<std::size_t>::max()) {
@@ -59,10 +61,16 @@ void stage_rates(Particles<G::dim>& P, const NeighbourSearch<G::dim>& ns,
     pr[j] = P.p[j] / (P.rho[j] * P.rho[j]);
     mr[j] = P.m[j] / P.rho[j];
   }
+  // one alpha and beta, no wall: each pair once within blocks
+  // (stage_rates_blocks.hpp, docs/performance.md)
+  if (uniform_av && !wall_acc && wall_begin == std::numeric_limits<std::size_t>::max() && !mats.empty()) {
+    return stage_rates_blocks<G, K>(P, ns, cfg, n_real, pr, mr, mats[0].alpha, mats[0].beta);
+  }
+  std::size_t evaluations = 0;
   // guided: each thread starts on a long run of consecutive (curve-ordered)
   // particles, so the two threads' neighbour reads stay apart in memory;
   // faster than dynamic chunks of 256 on 2 threads (bench/RESULTS.md)
-#pragma omp parallel for schedule(guided, 256) if (n > kOmpMinParticles)
+#pragma omp parallel for schedule(guided, 256) reduction(+ : evaluations) if (n > kOmpMinParticles)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     if (!P.active[i]) continue;
     static thread_local std::vector<uint32_t> nb;  // the query's scratch (unstored lists)
@@ -73,6 +81,7 @@ void stage_rates(Particles<G::dim>& P, const NeighbourSearch<G::dim>& ns,
     Vec<D> acc{}, acc_wall{};
     double cont = 0.0, de = 0.0, mu_max = 0.0;
     const auto nbr = ns.neighbours(i, nb);  // stored list or a fresh query
+    evaluations += static_cast<std::size_t>(nbr.end() - nbr.begin());
     for (const uint32_t* it = nbr.begin(); it != nbr.end(); ++it) {
       const uint32_t j = *it;
       const Vec<D> xij = xi - P.x[j];
@@ -123,6 +132,7 @@ void stage_rates(Particles<G::dim>& P, const NeighbourSearch<G::dim>& ns,
     P.dh[i] = cfg.h_model == physics::HModel::benz ? physics::benz_h_rate(hi, -cont, G::h_dim) : 0.0;
     P.mu_max[i] = mu_max;
   }
+  return evaluations;
 }
 
 }  // namespace blastsph

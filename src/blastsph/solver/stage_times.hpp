@@ -10,6 +10,10 @@ struct StageTimes {
   static constexpr std::array<const char*, count> names = {
       "reorder", "neighbours", "density", "eos", "rates", "integrate", "guards"};
   std::array<double, count> seconds{};
+  /// Pair evaluations of the Cartesian rates stage (a pair evaluated once
+  /// for both particles counts once; docs/performance.md): the work the
+  /// roofline divides by.
+  double pair_evaluations = 0.0;
 };
 
 }  // namespace blastsph

@@ -1,0 +1,135 @@
+#pragma once
+/// \file stage_rates_blocks.hpp
+/// The force stage of the Cartesian fluid evaluated once per pair within
+/// blocks of consecutive particles (docs/performance.md, "Block-symmetric
+/// pairs"). The particles are in space-filling-curve order, so a block of
+/// kBlock of them is a compact cluster and most of a particle's neighbours
+/// lie in its own block. A pair i < j of one block is evaluated once, when
+/// i is visited, and its terms are added to both particles (the momentum,
+/// energy and continuity terms of a pair are antisymmetric or symmetric in
+/// i and j: grad_j W_ji = -grad_i W_ij, v_ji . grad_j W_ji = v_ij . grad_i
+/// W_ij); a pair that crosses blocks is evaluated from each side, as in the
+/// gather loop of stage_rates.hpp. One thread owns a whole block, so no two
+/// threads add to one particle, and the blocks do not depend on the number
+/// of threads: the sums come in the same order on any thread count.
+/// Contact pairs (two materials, interface = "contact") are always
+/// evaluated from each side (their forms are not written for the pair).
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "blastsph/core/neighbours.hpp"
+#include "blastsph/core/parallel.hpp"
+#include "blastsph/core/particles.hpp"
+#include "blastsph/physics/artificial_viscosity.hpp"
+#include "blastsph/physics/contact_pair.hpp"
+#include "blastsph/physics/continuity.hpp"
+#include "blastsph/physics/energy.hpp"
+#include "blastsph/physics/momentum.hpp"
+#include "blastsph/physics/smoothing_length.hpp"
+#include "blastsph/solver/config.hpp"
+
+namespace blastsph {
+
+/// Particles per block (a power of two): larger blocks hold more of each
+/// particle's neighbours (fewer pairs evaluated twice), smaller ones share
+/// out better among threads; 2048 / 4096 / 8192 gave 5.55 / 5.56 / 5.68e5
+/// particle-steps/s on 3e5 Sedov particles, one thread.
+inline constexpr std::size_t kPairBlock = 4096;
+
+/// Rates of the real particles P[0, n_real) with one alpha and beta for all
+/// materials and no wall; pr = p/rho^2 and mr = m/rho per particle (ghosts
+/// included). Returns the number of pair evaluations.
+template <class G, class K>
+std::size_t stage_rates_blocks(Particles<G::dim>& P, const NeighbourSearch<G::dim>& ns, const NumericsConfig& cfg,
+                        std::size_t n_real, const double* pr, const double* mr, double alpha, double beta) {
+  constexpr int D = G::dim;
+  const std::size_t n = n_real;
+  const bool contact = cfg.interface == InterfaceModel::contact;
+  const bool own_pressure = cfg.energy_equation == EnergyEquation::own_pressure;
+  const bool continuity = cfg.density == DensityModel::continuity;
+  const bool benz = cfg.h_model == physics::HModel::benz;
+  const auto nblocks = static_cast<std::ptrdiff_t>((n + kPairBlock - 1) / kPairBlock);
+  std::size_t evaluations = 0;
+#pragma omp parallel for schedule(dynamic, 1) reduction(+ : evaluations) if (n > kOmpMinParticles)
+  for (std::ptrdiff_t b = 0; b < nblocks; ++b) {
+    const std::size_t i0 = static_cast<std::size_t>(b) * kPairBlock, i1 = std::min(n, i0 + kPairBlock);
+    // the block's sums, per thread (kept between calls)
+    static thread_local std::vector<Vec<D>> acc;
+    static thread_local std::vector<double> de, cont, mu;
+    static thread_local std::vector<uint32_t> nb;
+    acc.assign(i1 - i0, Vec<D>{});
+    de.assign(i1 - i0, 0.0);
+    cont.assign(i1 - i0, 0.0);
+    mu.assign(i1 - i0, 0.0);
+    for (std::size_t i = i0; i < i1; ++i) {
+      if (!P.active[i]) continue;
+      const std::size_t li = i - i0;
+      const Vec<D> xi = P.x[i], vi = P.v[i];
+      const double hi = P.h[i], rhoi = P.rho[i], ci = P.c[i], mi = P.m[i];
+      const double pri = pr[i], mri = mr[i];
+      const int mati = P.mat[i];
+      Vec<D> a{};
+      double dei = 0.0, conti = 0.0, mui = 0.0;
+      const auto nbr = ns.neighbours(i, nb);
+      for (const uint32_t* it = nbr.begin(); it != nbr.end(); ++it) {
+        const uint32_t j = *it;
+        const bool in_block = j >= i0 && j < i1;
+        const bool plain = !contact || P.mat[j] == mati;
+        if (in_block && plain && j < i) continue;  // evaluated when j was visited
+        ++evaluations;
+        const Vec<D> xij = xi - P.x[j];
+        const double r2 = norm2(xij);
+        const double r = std::sqrt(r2);
+        if (r <= 0.0) continue;
+        const double hij = 0.5 * (hi + P.h[j]);
+        const double dwdr = K::dw_ih(r, 1.0 / hij);
+        const Vec<D> gradw = (dwdr / r) * xij;
+        const Vec<D> vij = vi - P.v[j];
+        const double vg = dot(vij, gradw);
+        const double rhoj = P.rho[j];
+        const auto visc = physics::monaghan_viscosity(dot(vij, xij), r2, hij, 0.5 * (ci + P.c[j]),
+                                                      0.5 * (rhoi + rhoj), alpha, beta);
+        mui = std::max(mui, visc.mu);
+        if (!plain) {  // contact pair, this side only (stage_rates.hpp)
+          const auto cs = physics::acoustic_contact(P.p[i], dot(vi, xij) / r, rhoi * ci, P.p[j],
+                                                    dot(P.v[j], xij) / r, rhoj * P.c[j]);
+          const double f = physics::contact_pair_factor(cs.p, rhoi, rhoj);
+          const double wg = dot(vi, gradw) - cs.u * dwdr;
+          a -= (P.m[j] * f) * gradw;
+          dei += P.m[j] * f * wg;
+          conti += 2.0 * physics::continuity_pair(P.m[j], rhoj, wg);
+          continue;
+        }
+        const double prj = pr[j];
+        const double f = physics::momentum_pair_factor(pri, prj, visc.pi);
+        a -= (P.m[j] * f) * gradw;
+        dei += physics::energy_pair(P.m[j], physics::energy_pressure_factor(own_pressure, pri, prj) + visc.pi, vg);
+        conti += mr[j] * vg;
+        if (in_block) {  // j > i: its half of the pair
+          const std::size_t lj = j - i0;
+          acc[lj] += (mi * f) * gradw;
+          de[lj] += physics::energy_pair(mi, physics::energy_pressure_factor(own_pressure, prj, pri) + visc.pi, vg);
+          cont[lj] += mri * vg;
+          mu[lj] = std::max(mu[lj], visc.mu);
+        }
+      }
+      acc[li] += a;
+      de[li] += dei;
+      cont[li] += conti;
+      mu[li] = std::max(mu[li], mui);
+    }
+    for (std::size_t i = i0; i < i1; ++i) {
+      if (!P.active[i]) continue;
+      const std::size_t li = i - i0;
+      P.dv[i] = acc[li];
+      P.de[i] = de[li];
+      P.drho[i] = continuity ? P.rho[i] * cont[li] : 0.0;
+      P.dh[i] = benz ? physics::benz_h_rate(P.h[i], -cont[li], G::h_dim) : 0.0;
+      P.mu_max[i] = mu[li];
+    }
+  }
+  return evaluations;
+}
+
+}  // namespace blastsph
