@@ -3,7 +3,7 @@
 /// The force stage of the Cartesian fluid evaluated once per pair within
 /// blocks of consecutive particles (docs/performance.md, "Block-symmetric
 /// pairs"). The particles are in space-filling-curve order, so a block of
-/// kBlock of them is a compact cluster and most of a particle's neighbours
+/// pair_block_size() of them is a compact cluster and most of a particle's neighbours
 /// lie in its own block. A pair i < j of one block is evaluated once, when
 /// i is visited, and its terms are added to both particles (the momentum,
 /// energy and continuity terms of a pair are antisymmetric or symmetric in
@@ -31,11 +31,19 @@
 
 namespace blastsph {
 
-/// Particles per block (a power of two): larger blocks hold more of each
-/// particle's neighbours (fewer pairs evaluated twice), smaller ones share
-/// out better among threads; 2048 / 4096 / 8192 gave 5.55 / 5.56 / 5.68e5
-/// particle-steps/s on 3e5 Sedov particles, one thread.
-inline constexpr std::size_t kPairBlock = 4096;
+/// Particles per block: a power of two from 2048 to 16384, at most n / 16,
+/// so that even a small run has 16 blocks to share among threads, while a
+/// large one gets big blocks, which hold more of each particle's neighbours
+/// (fewer pairs evaluated twice). It depends on the particle count only,
+/// never on the number of threads. On the 1e6 Sedov benchmark, 2 threads,
+/// blocks of 4096 / 8192 / 16384 gave 1.08 / 1.13 / 1.15e6 particle-steps/s;
+/// at 97,336 particles 4096 was 2-6 % faster than 2048 (bench/RESULTS.md
+/// 2026-12-24).
+inline std::size_t pair_block_size(std::size_t n) {
+  std::size_t b = 2048;
+  while (b < 16384 && 2 * b <= n / 16) b *= 2;
+  return b;
+}
 
 /// Rates of the real particles P[0, n_real) with one alpha and beta for all
 /// materials and no wall; pr = p/rho^2 and mr = m/rho per particle (ghosts
@@ -49,11 +57,12 @@ std::size_t stage_rates_blocks(Particles<G::dim>& P, const NeighbourSearch<G::di
   const bool own_pressure = cfg.energy_equation == EnergyEquation::own_pressure;
   const bool continuity = cfg.density == DensityModel::continuity;
   const bool benz = cfg.h_model == physics::HModel::benz;
-  const auto nblocks = static_cast<std::ptrdiff_t>((n + kPairBlock - 1) / kPairBlock);
+  const std::size_t block = pair_block_size(n);
+  const auto nblocks = static_cast<std::ptrdiff_t>((n + block - 1) / block);
   std::size_t evaluations = 0;
 #pragma omp parallel for schedule(dynamic, 1) reduction(+ : evaluations) if (n > kOmpMinParticles)
   for (std::ptrdiff_t b = 0; b < nblocks; ++b) {
-    const std::size_t i0 = static_cast<std::size_t>(b) * kPairBlock, i1 = std::min(n, i0 + kPairBlock);
+    const std::size_t i0 = static_cast<std::size_t>(b) * block, i1 = std::min(n, i0 + block);
     // the block's sums, per thread (kept between calls)
     static thread_local std::vector<Vec<D>> acc;
     static thread_local std::vector<double> de, cont, mu;
