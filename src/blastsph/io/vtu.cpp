@@ -2,6 +2,8 @@
 /// VTK XML UnstructuredGrid writer with raw appended binary data.
 #include "blastsph/io/vtu.hpp"
 
+#include "blastsph/io/json.hpp"
+
 #include <fmt/format.h>
 #include <unistd.h>
 
@@ -287,20 +289,7 @@ void write_pvtu(const std::filesystem::path& file, const std::vector<std::string
   xml += "    <PPoints>\n      <PDataArray type=\"Float64\" NumberOfComponents=\"3\"/>\n    </PPoints>\n";
   for (const auto& p : pieces) xml += fmt::format("    <Piece Source=\"{}\"/>\n", xml_escape(p));
   xml += "  </PUnstructuredGrid>\n</VTKFile>\n";
-  std::filesystem::path tmp = file;
-  tmp += fmt::format(".tmp.{}", static_cast<long>(::getpid()));
-  TempGuard guard{tmp};
-  {
-    std::ofstream os(tmp, std::ios::binary | std::ios::trunc);
-    if (!os) throw std::runtime_error("cannot open for writing: " + tmp.string());
-    os << xml;
-    os.close();
-    if (!os) throw std::runtime_error("write failed: " + tmp.string() + ": " + std::strerror(errno));
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, file, ec);
-  if (ec) throw std::runtime_error("cannot rename " + tmp.string() + " to " + file.string() + ": " + ec.message());
-  guard.armed = false;
+  write_text_atomic(file, xml);  // io/json.hpp: a temporary file, then renamed
 }
 
 }  // namespace blastsph::io
