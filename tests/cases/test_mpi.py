@@ -25,6 +25,7 @@ rank and under `mpirun -np 2` gives the same particles after 50 steps:
     /usr/bin/python3 tests/cases/test_mpi.py PATH_TO_BLASTSPH SOURCE_DIR
 """
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -96,14 +97,18 @@ def last_energy(out):
     return dict(zip(header, rows[-1]))
 
 
+def run_two(exe, args, timeout=300):
+    """`mpirun -np 2 --oversubscribe EXE args...` with the harness's Open MPI variables."""
+    return lib.run("mpirun", ["-np", 2, "--oversubscribe", exe] + list(args), timeout=timeout, env=lib.mpi_env())
+
+
 def compare(chk, exe, src, name, deck_text, tmp, threads=1):
     deck = lib.write(os.path.join(tmp, f"{name}.toml"), deck_text)
     one, two = os.path.join(tmp, f"{name}_1"), os.path.join(tmp, f"{name}_2")
     p1 = lib.run(exe, ["run", deck, "-o", one, "-q", "--threads", threads], timeout=600)
     if not chk.check(p1.returncode == 0, f"{name}: one rank failed: {lib.describe(p1)}"):
         return
-    p2 = lib.run("mpirun", ["-np", 2, "--oversubscribe", exe, "run", deck, "-o", two, "-q", "--threads", threads],
-                 timeout=600, env=lib.mpi_env())
+    p2 = run_two(exe, ["run", deck, "-o", two, "-q", "--threads", threads], timeout=600)
     if not chk.check(p2.returncode == 0, f"{name}: two ranks failed: {lib.describe(p2)}"):
         return
     s1 = lib.read_json(os.path.join(one, "summary.json"))
@@ -158,10 +163,12 @@ def main():
                 imgs = os.listdir(os.path.join(d, "images")) if os.path.isdir(os.path.join(d, "images")) else []
                 chk.check(sorted(imgs) == ["pressure_0.csv", "pressure_0.png"], f"{d}: images {imgs}")
                 log = open(os.path.join(d, "log.txt"), encoding="utf-8").read()
-                if d == two:  # both ranks hold particles, and the halo is not empty
+                if d == two:  # both ranks hold particles, and each has a halo
                     line = [x for x in log.splitlines() if x.startswith("MPI:")]
                     print(line)
-                    chk.check(len(line) >= 1 and "halo" in line[0], f"no MPI line in {d}/log.txt")
+                    held = [(int(n), int(h)) for n, h in re.findall(r"(\d+) \(halo (\d+)\)", line[0])] if line else []
+                    chk.check(len(held) == 2 and all(n > 0 and h > 0 for n, h in held),
+                              f"{d}/log.txt: particles (halo) per rank {held}")
             g1 = open(os.path.join(one, "gauges.csv"), encoding="utf-8").read().splitlines()
             g2 = open(os.path.join(two, "gauges.csv"), encoding="utf-8").read().splitlines()
             chk.check(len(g1) == len(g2) and g1[0] == g2[0], f"gauges.csv: {len(g1)} / {len(g2)} lines")
@@ -174,20 +181,19 @@ def main():
                           lib.replace_once(sod, "dt_max = 1.0e-4\n", "dt_max = 1.0e-4\nenergy_error_max = 1e-9\n"))
         g1, g2 = os.path.join(tmp, "guard_1"), os.path.join(tmp, "guard_2")
         p1 = lib.run(exe, ["run", guard, "-o", g1, "-q"])
-        p2 = lib.run("mpirun", ["-np", 2, "--oversubscribe", exe, "run", guard, "-o", g2, "-q"], env=lib.mpi_env())
+        p2 = run_two(exe, ["run", guard, "-o", g2, "-q"])
         chk.check(p1.returncode == 3 and p2.returncode == 3, f"guard: rc {p1.returncode} / {p2.returncode}")
         r1 = lib.read_json(os.path.join(g1, "summary.json")).get("reason")
         r2 = lib.read_json(os.path.join(g2, "summary.json")).get("reason")
         chk.check(r1 is not None and r1 == r2, f"guard: reasons differ: {r1!r} / {r2!r}")
         chk.check(all(os.path.exists(os.path.join(g2, "particles", f)) for f in
                       ("last_good.pvtu", "last_good_r0.vtu", "last_good_r1.vtu")), "guard: no last_good parallel set")
-        p3 = lib.run("mpirun", ["-np", 2, "--oversubscribe", exe, "run", guard, "-o", g2, "-q"], env=lib.mpi_env())
+        p3 = run_two(exe, ["run", guard, "-o", g2, "-q"])
         chk.check(p3.returncode == 2 and "already holds results" in p3.stderr, f"folder reuse: {lib.describe(p3)}")
         # what two ranks cannot do yet is refused before anything is written
         wall = os.path.join(src, "cases", "sensor-75g", "case.toml")
         out = os.path.join(tmp, "wall")
-        p = lib.run("mpirun", ["-np", 2, "--oversubscribe", exe, "run", wall, "-o", out, "-q"], timeout=300,
-                    env=lib.mpi_env())
+        p = run_two(exe, ["run", wall, "-o", out, "-q"])
         chk.check(p.returncode == 2 and "MPI" in p.stderr, f"[wall] under mpirun: {lib.describe(p)}")
         chk.check(not os.path.exists(out), "[wall] under mpirun left an output folder")
     chk.finish()

@@ -270,6 +270,18 @@ uint64_t spread_bits(uint64_t v) {
 }  // namespace
 
 template <int D>
+uint64_t morton_key(const Vec<D>& x, const Vec<D>& lo, double ext) {
+  constexpr int bits = D == 1 ? 62 : (D == 2 ? 31 : 21);
+  const double scale = static_cast<double>((1ULL << bits) - 1);
+  uint64_t kk = 0;
+  for (int k = 0; k < D; ++k) {
+    const double u = std::clamp((x[k] - lo[k]) / ext, 0.0, 1.0);
+    kk |= spread_bits<D>(static_cast<uint64_t>(u * scale)) << k;
+  }
+  return kk;
+}
+
+template <int D>
 std::vector<uint32_t> space_filling_curve_order(const std::vector<Vec<D>>& x,
                                                 const std::vector<int32_t>& active) {
   const std::size_t n = x.size();
@@ -281,19 +293,10 @@ std::vector<uint32_t> space_filling_curve_order(const std::vector<Vec<D>>& x,
   std::vector<uint64_t> key(n, std::numeric_limits<uint64_t>::max());
   if (!ids.empty()) {
     bounding_box(x, ids, lo, hi);
-    constexpr int bits = D == 1 ? 62 : (D == 2 ? 31 : 21);
-    const double scale = static_cast<double>((1ULL << bits) - 1);
     double ext = 0.0;
     for (int k = 0; k < D; ++k) ext = std::max(ext, hi[k] - lo[k]);
     if (ext <= 0.0) ext = 1.0;
-    for (uint32_t i : ids) {
-      uint64_t kk = 0;
-      for (int k = 0; k < D; ++k) {
-        const auto q = static_cast<uint64_t>((x[i][k] - lo[k]) / ext * scale);
-        kk |= spread_bits<D>(q) << k;
-      }
-      key[i] = kk;
-    }
+    for (uint32_t i : ids) key[i] = morton_key<D>(x[i], lo, ext);
   }
   std::vector<uint32_t> order(n);
   std::iota(order.begin(), order.end(), 0u);
@@ -307,7 +310,8 @@ std::vector<uint32_t> space_filling_curve_order(const std::vector<Vec<D>>& x,
   template std::vector<std::vector<uint32_t>> brute_force_neighbours<D>(                \
       const std::vector<Vec<D>>&, const std::vector<double>&, double);                  \
   template std::vector<uint32_t> space_filling_curve_order<D>(const std::vector<Vec<D>>&, \
-                                                              const std::vector<int32_t>&);
+                                                              const std::vector<int32_t>&); \
+  template uint64_t morton_key<D>(const Vec<D>&, const Vec<D>&, double);
 BLASTSPH_INSTANTIATE(1)
 BLASTSPH_INSTANTIATE(2)
 BLASTSPH_INSTANTIATE(3)

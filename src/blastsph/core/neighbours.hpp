@@ -122,6 +122,13 @@ std::vector<std::vector<uint32_t>> brute_force_neighbours(const std::vector<Vec<
                                                           const std::vector<double>& h,
                                                           double kappa);
 
+/// Morton (Z-order) key of x in the cube [lo, lo + ext]^D (coordinates
+/// outside it are clamped to its faces): 62 bits in 1D, 31 per axis in 2D,
+/// 21 in 3D. The curve of space_filling_curve_order and of the MPI
+/// partition (parallel/domain.hpp).
+template <int D>
+uint64_t morton_key(const Vec<D>& x, const Vec<D>& lo, double ext);
+
 /// Space-filling-curve order (Morton / Z-order over the bounding box of the
 /// active particles; inactive particles go last). Returns the permutation
 /// order[k] = old index of the particle placed at k.

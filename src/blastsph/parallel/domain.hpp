@@ -18,6 +18,7 @@
 #include <limits>
 #include <vector>
 
+#include "blastsph/core/neighbours.hpp"
 #include "blastsph/core/particles.hpp"
 #include "blastsph/parallel/comm.hpp"
 #include "blastsph/parallel/particle_pack.hpp"
@@ -149,26 +150,7 @@ class Domain {
   std::size_t migrated() const { return migrated_; }
 
  private:
-  static constexpr int kBits = D == 1 ? 62 : (D == 2 ? 31 : 21);
-
-  uint64_t key(const Vec<D>& x) const {
-    const double scale = static_cast<double>((1ULL << kBits) - 1);
-    uint64_t kk = 0;
-    for (int k = 0; k < D; ++k) {
-      const double u = std::clamp((x[k] - lo_[k]) / ext_, 0.0, 1.0);
-      kk |= spread(static_cast<uint64_t>(u * scale)) << k;
-    }
-    return kk;
-  }
-  static uint64_t spread(uint64_t v) {
-    if constexpr (D == 1) {
-      return v;
-    } else {
-      uint64_t out = 0;
-      for (int b = 0; b < kBits; ++b) out |= ((v >> b) & 1ULL) << (b * D);
-      return out;
-    }
-  }
+  uint64_t key(const Vec<D>& x) const { return morton_key<D>(x, lo_, ext_); }
   int owner_of(const Particles<D>& P, std::size_t i, bool replicated) const {
     // inactive particles stay where they are (they take part in nothing);
     // in a replicated store they are dealt out by id

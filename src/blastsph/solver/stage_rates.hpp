@@ -104,16 +104,12 @@ std::size_t stage_rates(Particles<G::dim>& P, const NeighbourSearch<G::dim>& ns,
       const double rhoj = P.rho[j];
       mu_max = std::max(mu_max, visc.mu);  // the viscous step limit stays, also for contact pairs
       if (contact && P.mat[j] != P.mat[i]) {
-        // e = x_ij/r, so (v - u* e) . grad_i W_ij = v . grad_i W_ij - u* dW/dr
-        const auto cs = physics::acoustic_contact(P.p[i], dot(vi, xij) / r, rhoi * ci, P.p[j],
-                                                  dot(P.v[j], xij) / r, rhoj * P.c[j]);
-        const double f = physics::contact_pair_factor(cs.p, rhoi, rhoj);
-        const double wg = dot(vi, gradw) - cs.u * dwdr;
-        const Vec<D> aij = (P.m[j] * f) * gradw;
+        const ContactTerms ct = contact_terms<D>(P, static_cast<std::size_t>(i), j, xij, r, gradw, dwdr);
+        const Vec<D> aij = (P.m[j] * ct.f) * gradw;
         acc -= aij;
         if (j >= wall_begin) acc_wall -= aij;
-        de += P.m[j] * f * wg;
-        cont += 2.0 * physics::continuity_pair(P.m[j], rhoj, wg);
+        de += P.m[j] * ct.f * ct.wg;
+        cont += 2.0 * physics::continuity_pair(P.m[j], rhoj, ct.wg);
         continue;
       }
       const double prj = pr[j];

@@ -45,6 +45,22 @@ inline std::size_t pair_block_size(std::size_t n) {
   return b;
 }
 
+/// A contact pair (two materials, interface = "contact", docs/theory/sph.md
+/// 15) seen from particle i: the pair factor f and (v_i - u* e) . grad_i W_ij
+/// (e = x_ij / r, so that is v_i . grad_i W_ij - u* dW/dr). Both force loops
+/// (this file's and stage_rates.hpp's) use it.
+struct ContactTerms {
+  double f, wg;
+};
+template <int D>
+ContactTerms contact_terms(const Particles<D>& P, std::size_t i, uint32_t j, const Vec<D>& xij, double r,
+                           const Vec<D>& gradw, double dwdr) {
+  const double rhoi = P.rho[i], rhoj = P.rho[j];
+  const auto cs = physics::acoustic_contact(P.p[i], dot(P.v[i], xij) / r, rhoi * P.c[i], P.p[j],
+                                            dot(P.v[j], xij) / r, rhoj * P.c[j]);
+  return {physics::contact_pair_factor(cs.p, rhoi, rhoj), dot(P.v[i], gradw) - cs.u * dwdr};
+}
+
 /// Rates of the real particles P[0, n_real) with one alpha and beta for all
 /// materials and no wall; pr = p/rho^2 and mr = m/rho per particle (ghosts
 /// included). Returns the number of pair evaluations.
@@ -100,14 +116,11 @@ std::size_t stage_rates_blocks(Particles<G::dim>& P, const NeighbourSearch<G::di
         const auto visc = physics::monaghan_viscosity(dot(vij, xij), r2, hij, 0.5 * (ci + P.c[j]),
                                                       0.5 * (rhoi + rhoj), alpha, beta);
         mui = std::max(mui, visc.mu);
-        if (!plain) {  // contact pair, this side only (stage_rates.hpp)
-          const auto cs = physics::acoustic_contact(P.p[i], dot(vi, xij) / r, rhoi * ci, P.p[j],
-                                                    dot(P.v[j], xij) / r, rhoj * P.c[j]);
-          const double f = physics::contact_pair_factor(cs.p, rhoi, rhoj);
-          const double wg = dot(vi, gradw) - cs.u * dwdr;
-          a -= (P.m[j] * f) * gradw;
-          dei += P.m[j] * f * wg;
-          conti += 2.0 * physics::continuity_pair(P.m[j], rhoj, wg);
+        if (!plain) {  // contact pair, this side only
+          const ContactTerms ct = contact_terms<D>(P, i, j, xij, r, gradw, dwdr);
+          a -= (P.m[j] * ct.f) * gradw;
+          dei += P.m[j] * ct.f * ct.wg;
+          conti += 2.0 * physics::continuity_pair(P.m[j], rhoj, ct.wg);
           continue;
         }
         const double prj = pr[j];
