@@ -1,5 +1,7 @@
 #include "blastsph/core/neighbours.hpp"
 
+#include "blastsph/core/neighbour_row_scan.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -109,10 +111,10 @@ void NeighbourSearch<D>::build(const std::vector<Vec<D>>& x, const std::vector<d
     L.particles.resize(ids.size());
     std::vector<uint32_t> fill(L.cell_start.begin(), L.cell_start.end() - 1);
     for (std::size_t a = 0; a < ids.size(); ++a) L.particles[fill[cell_of[a]]++] = ids[a];
-    L.xs.resize(ids.size());
+    for (int k = 0; k < D; ++k) L.xc[k].resize(ids.size());
     L.hs.resize(ids.size());
     for (std::size_t a = 0; a < ids.size(); ++a) {
-      L.xs[a] = x[L.particles[a]];
+      for (int k = 0; k < D; ++k) L.xc[k][a] = x[L.particles[a]][k];
       L.hs[a] = h[L.particles[a]];
     }
   }
@@ -163,6 +165,8 @@ std::size_t NeighbourSearch<D>::query(std::size_t i, std::vector<uint32_t>& out,
       if (lo[k] > up[k]) empty = true;
     }
     if (empty) continue;
+    const double* xc[D];
+    for (int k = 0; k < D; ++k) xc[k] = L.xc[k].data();
     // iterate the D-dimensional cell range; innermost over dim 0
     int idx[D];
     for (int k = 0; k < D; ++k) idx[k] = lo[k];
@@ -173,19 +177,12 @@ std::size_t NeighbourSearch<D>::query(std::size_t i, std::vector<uint32_t>& out,
       row *= static_cast<std::size_t>(L.dims[0]);
       const uint32_t s = L.cell_start[row + static_cast<std::size_t>(lo[0])];
       const uint32_t e = L.cell_start[row + static_cast<std::size_t>(up[0]) + 1];
-      // branch-free compaction: every candidate is written, and the end
-      // moves on only for a neighbour (about a quarter of them, an
-      // unpredictable branch otherwise); same order as a push_back
-      std::size_t kk = used;
-      if (kk + (e - s) > out.size()) out.resize(std::max(out.size() + out.size() / 4, kk + (e - s) + 2048));
-      uint32_t* o = out.data();
-      for (uint32_t a = s; a < e; ++a) {
-        const double r2 = norm2(xi - L.xs[a]);
-        const double rc = kappa * 0.5 * (hi + L.hs[a]);
-        const uint32_t pa = L.particles[a];
-        o[kk] = pa;
-        kk += static_cast<std::size_t>((r2 < rc * rc) & (pa != i));
-      }
+      // the row's candidates (core/neighbour_row_scan.hpp), room left for
+      // the vector form's slack
+      const std::size_t need = used + (e - s) + kRowScanSlack;
+      if (need > out.size()) out.resize(std::max(out.size() + out.size() / 4, need + 2048));
+      const std::size_t kk = scan_row<D>(xi, hi, 0.5 * kappa, static_cast<uint32_t>(i), xc, L.hs.data(),
+                                         L.particles.data(), s, e, out.data(), used);
       used = kk;
       int k = 1;
       for (; k < D; ++k) {
@@ -224,7 +221,7 @@ std::size_t NeighbourSearch<D>::bytes() const {
   for (const auto& l : block_lists_) b += l.capacity() * sizeof(uint32_t);
   for (const Level& L : levels_)
     b += (L.cell_start.capacity() + L.particles.capacity()) * sizeof(uint32_t) +
-         L.xs.capacity() * sizeof(Vec<D>) + L.hs.capacity() * sizeof(double);
+         (D * L.xc[0].capacity() + L.hs.capacity()) * sizeof(double);
   return b;
 }
 

@@ -93,7 +93,7 @@ class NeighbourSearch {
     int dims[D] = {};
     std::vector<uint32_t> cell_start;  // size ncells + 1
     std::vector<uint32_t> particles;   // sorted by cell
-    std::vector<Vec<D>> xs;            // positions in cell order (contiguous reads)
+    std::vector<double> xc[D];         // coordinate k of the particles in cell order (contiguous reads)
     std::vector<double> hs;            // h in cell order
   };
   std::vector<Level> levels_;  // pool; the first n_levels_ are in use
