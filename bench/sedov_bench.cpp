@@ -25,6 +25,7 @@
 /// Usage: blastsph_bench [--particles N[,N...]] [--threads T[,T...]]
 ///                       [--steps K] [--warmup W] [--h-factor F]
 ///                       [--csv FILE] [--json] [--quiet] [--no-header]
+///                       [--lists] [--scalar]
 #include <omp.h>
 #include <sys/resource.h>
 #if defined(__GLIBC__)
@@ -46,6 +47,7 @@
 
 #include "blastsph/core/geometry.hpp"
 #include "blastsph/core/kernel.hpp"
+#include "blastsph/core/simd.hpp"
 #include "blastsph/driver/simulation.hpp"
 #include "blastsph/parallel/comm.hpp"
 #include "blastsph/scene/run_spec.hpp"
@@ -68,6 +70,8 @@ struct Options {
   std::string csv;
   bool json = false;
   bool quiet = false;
+  bool lists = false;   // keep neighbour lists (--lists)
+  bool scalar = false;  // no AVX-512 loops (--scalar)
   bool header = true;
 };
 
@@ -77,6 +81,7 @@ struct Result {
   std::size_t particles = 0;
   int threads = 0;
   int steps = 0;
+  bool lists = false;  // --lists
   int warmup = 0;
   double h_factor = 0.0;
   double spacing = 0.0;
@@ -150,6 +155,8 @@ Options parse_args(int argc, char** argv) {
     else if (a == "--json") o.json = true;
     else if (a == "--quiet") o.quiet = true;
     else if (a == "--no-header") o.header = false;
+    else if (a == "--lists") o.lists = true;
+    else if (a == "--scalar") o.scalar = true;
     else if (a == "-h" || a == "--help") {
       std::cout << "blastsph_bench: 3D Sedov throughput benchmark\n"
                    "  --particles N[,N...]  approximate particle counts (cube lattice, round(N^(1/3))^3); default 1e5\n"
@@ -160,7 +167,10 @@ Options parse_args(int argc, char** argv) {
                    "  --csv FILE            append one row per configuration (header if new)\n"
                    "  --json                print the results as a JSON array on stdout\n"
                    "  --quiet               no table on stdout\n"
-                   "  --no-header           table rows without the header line\n";
+                   "  --no-header           table rows without the header line\n"
+                   "  --lists               keep neighbour lists: the query is timed in 'neighbours',\n"
+                   "                        'rates' is the pair loop alone (bench/roofline)\n"
+                   "  --scalar              the scalar loops even on a CPU with AVX-512 (core/simd.hpp)\n";
       std::exit(0);
     } else usage_error("unknown option '" + a + "'");
   }
@@ -227,6 +237,7 @@ Result run_one(long requested, int threads, const Options& o) {
   r.steps = o.steps;
   r.warmup = o.warmup;
   r.h_factor = o.h_factor;
+  r.lists = o.lists;
   r.n_side = std::max(2, static_cast<int>(std::lround(std::cbrt(static_cast<double>(requested)))));
   r.spacing = 1.0 / r.n_side;
   omp_set_num_threads(threads);
@@ -238,6 +249,7 @@ Result run_one(long requested, int threads, const Options& o) {
   r.rss_base_kib = proc_status_kib("VmRSS");
   const auto t_setup = Clock::now();
   auto parsed = blastsph::parse_run_spec(sedov_deck(r.n_side, o.h_factor), "<sedov_bench>", 1.0);
+  parsed.spec.numerics.keep_neighbour_lists = o.lists;
   auto sim = std::make_unique<blastsph::Simulation<blastsph::Geom3D>>(std::move(parsed.spec));
   auto& solver = *sim->solver;
   r.particles = sim->particles.size();  // every rank builds the whole set (docs/parallel.md)
@@ -327,7 +339,7 @@ std::string csv_header() {
       "min_neighbours,max_neighbours,rss_base_kib,hwm_kib,rss_end_kib,peak_bytes_per_particle,"
       "neighbour_list_bytes,hwm_reset,sim_time";
   for (const char* n : blastsph::StageTimes::names) h += std::string(",stage_") + n + "_s";
-  h += ",stage_other_s,cpu_s,sys_s,cpu_per_thread_wall,particle_steps_per_cpu_s,minor_faults,ranks,pair_evaluations";
+  h += ",stage_other_s,cpu_s,sys_s,cpu_per_thread_wall,particle_steps_per_cpu_s,minor_faults,ranks,pair_evaluations,avx512,lists";
   return h;
 }
 
@@ -342,7 +354,8 @@ std::string csv_row(const Result& r) {
     << (r.hwm_reset ? 1 : 0) << ',' << r.sim_time;
   for (double v : r.stage_s) s << ',' << v;
   s << ',' << r.other_s << ',' << r.cpu_s << ',' << r.sys_s << ',' << cpu_share(r) << ',' << psps_per_cpu(r)
-    << ',' << r.minor_faults << ',' << blastsph::comm::size() << ',' << r.pair_evaluations;
+    << ',' << r.minor_faults << ',' << blastsph::comm::size() << ',' << r.pair_evaluations << ','
+    << (blastsph::use_avx512() ? 1 : 0) << ',' << (r.lists ? 1 : 0);
   return s.str();
 }
 
@@ -372,7 +385,9 @@ std::string json_of(const std::vector<Result>& rs) {
     s << "\"other\": " << r.other_s << "}, \"cpu_seconds\": " << r.cpu_s
       << ", \"system_seconds\": " << r.sys_s << ", \"cpu_per_thread_wall\": " << cpu_share(r)
       << ", \"particle_steps_per_cpu_second\": " << psps_per_cpu(r)
-      << ", \"minor_faults\": " << r.minor_faults << ", \"pair_evaluations\": " << r.pair_evaluations << "}"
+      << ", \"minor_faults\": " << r.minor_faults << ", \"pair_evaluations\": " << r.pair_evaluations
+      << ", \"avx512\": " << (blastsph::use_avx512() ? "true" : "false")
+      << ", \"lists\": " << (r.lists ? "true" : "false") << "}"
       << (a + 1 < rs.size() ? "," : "") << "\n";
   }
   s << "]\n";
@@ -407,6 +422,7 @@ void print_row(std::ostream& out, const Result& r) {
 
 int bench_main(int argc, char** argv) {
   const Options o = parse_args(argc, argv);
+  if (o.scalar) blastsph::set_avx512(false);
   std::vector<Result> results;
   // with --json the table goes to stderr so stdout stays valid JSON
   std::ostream& table = o.json ? std::cerr : std::cout;

@@ -4,60 +4,35 @@
 /// cells, i.e. the contiguous candidates [s, e) of a level in cell order, is
 /// tested against particle i with the pair criterion |x_i - x_a| < kappa
 /// (h_i + h_a) / 2, and the candidates that pass (i itself excluded) are
-/// appended to out in candidate order (docs/performance.md, "Neighbour
-/// query"). Two forms with the same arithmetic, so the same neighbours in
+/// appended to out in candidate order (docs/performance.md, "Vector
+/// loops"). Two forms with the same arithmetic, so the same neighbours in
 /// the same order:
-/// - a branch-free scalar loop (every candidate is written, the end moves on
-///   only for a neighbour: about a quarter of the candidates, an
-///   unpredictable branch otherwise);
-/// - with AVX-512 (a -march=native build on a machine that has it), eight
-///   candidates at a time: masked loads of the level's coordinate arrays, one
-///   mask compare, the passing ids compressed in a register and stored at
-///   once (compress in a register, not to memory, which is slow on some
-///   CPUs). It writes up to 8 slots past the new end: the caller leaves room.
+/// - scan_row: a branch-free scalar loop (every candidate is written, the
+///   end moves on only for a neighbour: about a quarter of the candidates,
+///   an unpredictable branch otherwise);
+/// - scan_row_avx512 (core/simd.hpp: chosen at run time on a CPU with
+///   AVX-512): eight candidates at a time, masked loads of the level's
+///   coordinate arrays, one mask compare, the passing ids compressed in a
+///   register and stored at once (compress in a register, not to memory,
+///   which is slow on some CPUs). It writes up to kRowScanSlack slots past
+///   the new end: the caller leaves room.
 #include <cstddef>
 #include <cstdint>
 
-#if defined(__AVX512F__) && defined(__AVX512VL__)
-#include <immintrin.h>
-#define BLASTSPH_ROW_SCAN_AVX512 1
-#endif
-
+#include "blastsph/core/simd.hpp"
 #include "blastsph/core/vec.hpp"
 
 namespace blastsph {
 
-/// Slots past the returned end that scan_row may write (and the caller must have).
+/// Slots past the returned end that scan_row_avx512 may write (and the caller must have).
 constexpr std::size_t kRowScanSlack = 8;
 
 /// xc[k] = coordinate k of the level's particles in cell order, hs their h,
 /// ids their particle indices; half_kappa = kappa / 2. Returns the new end.
 template <int D>
 inline std::size_t scan_row(const Vec<D>& xi, double hi, double half_kappa, uint32_t self,
-                            const double* const* xc, const double* hs, const uint32_t* ids,
-                            uint32_t s, uint32_t e, uint32_t* out, std::size_t kk) {
-#ifdef BLASTSPH_ROW_SCAN_AVX512
-  const __m512d vhi = _mm512_set1_pd(hi), vk = _mm512_set1_pd(half_kappa);
-  const __m256i vself = _mm256_set1_epi32(static_cast<int>(self));
-  for (uint32_t a = s; a < e; a += 8) {
-    const uint32_t rem = e - a;
-    const __mmask8 lm = rem >= 8 ? static_cast<__mmask8>(0xFF) : static_cast<__mmask8>((1u << rem) - 1u);
-    // r2 = d0 d0 + d1 d1 + ..., in the order (and with the fused adds) of
-    // norm2 in a native scalar build
-    __m512d d = _mm512_sub_pd(_mm512_set1_pd(xi[0]), _mm512_maskz_loadu_pd(lm, xc[0] + a));
-    __m512d r2 = _mm512_mul_pd(d, d);
-    for (int k = 1; k < D; ++k) {
-      d = _mm512_sub_pd(_mm512_set1_pd(xi[k]), _mm512_maskz_loadu_pd(lm, xc[k] + a));
-      r2 = _mm512_fmadd_pd(d, d, r2);
-    }
-    const __m512d rc = _mm512_mul_pd(vk, _mm512_add_pd(vhi, _mm512_maskz_loadu_pd(lm, hs + a)));
-    __mmask8 m = _mm512_mask_cmp_pd_mask(lm, r2, _mm512_mul_pd(rc, rc), _CMP_LT_OQ);
-    const __m256i pa = _mm256_maskz_loadu_epi32(lm, ids + a);
-    m = _mm256_mask_cmpneq_epi32_mask(m, pa, vself);
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + kk), _mm256_maskz_compress_epi32(m, pa));
-    kk += static_cast<std::size_t>(__builtin_popcount(static_cast<unsigned>(m)));
-  }
-#else
+                            const double* const* xc, const double* hs, const uint32_t* ids, uint32_t s,
+                            uint32_t e, uint32_t* out, std::size_t kk) {
   for (uint32_t a = s; a < e; ++a) {
     double r2 = 0.0;
     for (int k = 0; k < D; ++k) {
@@ -69,8 +44,39 @@ inline std::size_t scan_row(const Vec<D>& xi, double hi, double half_kappa, uint
     out[kk] = pa;
     kk += static_cast<std::size_t>((r2 < rc * rc) & (pa != self));
   }
-#endif
   return kk;
 }
+
+#ifdef BLASTSPH_HAVE_AVX512
+template <int D>
+BLASTSPH_AVX512 inline std::size_t scan_row_avx512(const Vec<D>& xi, double hi, double half_kappa, uint32_t self,
+                                                   const double* const* xc, const double* hs, const uint32_t* ids,
+                                                   uint32_t s, uint32_t e, uint32_t* out, std::size_t kk) {
+  const __m512d vhi = _mm512_set1_pd(hi), vk = _mm512_set1_pd(half_kappa);
+  const __m256i vself = _mm256_set1_epi32(static_cast<int>(self));
+  for (uint32_t a = s; a < e; a += 8) {
+    const uint32_t rem = e - a;
+    const __mmask8 lm = rem >= 8 ? static_cast<__mmask8>(0xFF) : static_cast<__mmask8>((1u << rem) - 1u);
+    // r2 = d0 d0 + d1 d1 + ... in the order of the scalar loop and, like
+    // a portable build of it, without fused multiply-adds: the same
+    // neighbours to the last bit, also for a pair exactly at the cut-off
+    // (the explicitly rounded forms, which the compiler does not contract)
+    constexpr int rn = _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC;
+    __m512d d = _mm512_sub_pd(_mm512_set1_pd(xi[0]), _mm512_maskz_loadu_pd(lm, xc[0] + a));
+    __m512d r2 = _mm512_mul_round_pd(d, d, rn);
+    for (int k = 1; k < D; ++k) {
+      d = _mm512_sub_pd(_mm512_set1_pd(xi[k]), _mm512_maskz_loadu_pd(lm, xc[k] + a));
+      r2 = _mm512_add_round_pd(r2, _mm512_mul_round_pd(d, d, rn), rn);
+    }
+    const __m512d rc = _mm512_mul_pd(vk, _mm512_add_pd(vhi, _mm512_maskz_loadu_pd(lm, hs + a)));
+    __mmask8 m = _mm512_mask_cmp_pd_mask(lm, r2, _mm512_mul_pd(rc, rc), _CMP_LT_OQ);
+    const __m256i pa = _mm256_maskz_loadu_epi32(lm, ids + a);
+    m = _mm256_mask_cmpneq_epi32_mask(m, pa, vself);
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + kk), _mm256_maskz_compress_epi32(m, pa));
+    kk += static_cast<std::size_t>(__builtin_popcount(static_cast<unsigned>(m)));
+  }
+  return kk;
+}
+#endif
 
 }  // namespace blastsph

@@ -1,6 +1,7 @@
 #include "blastsph/core/neighbours.hpp"
 
 #include "blastsph/core/neighbour_row_scan.hpp"
+#include "blastsph/core/simd.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -39,6 +40,7 @@ void NeighbourSearch<D>::build(const std::vector<Vec<D>>& x, const std::vector<d
   hq_ = &h;
   aq_ = &active;
   kappa_ = kappa;
+  simd_ = use_avx512();
   n_levels_ = 0;
   total_pairs_ = 0;
   if (!store_) {  // give the lists' memory back (docs/performance.md)
@@ -145,13 +147,17 @@ void NeighbourSearch<D>::build(const std::vector<Vec<D>>& x, const std::vector<d
   for (std::size_t b = 0; b < nblocks; ++b) total_pairs_ += ends_[std::min(n, (b + 1) * block) - 1];
 }
 
-template <int D>
-std::size_t NeighbourSearch<D>::query(std::size_t i, std::vector<uint32_t>& out, std::size_t used) const {
-  const Vec<D> xi = (*xq_)[i];
-  const double hi = (*hq_)[i];
-  const double kappa = kappa_;
-  for (std::size_t l = 0; l < n_levels_; ++l) {
-    const Level& L = levels_[l];
+namespace {
+
+/// The query of one particle over all levels (NeighbourSearch::query), with
+/// the scalar or the AVX-512 row scan; inlined into the two entry points
+/// below so that the vector one is compiled for AVX-512 throughout.
+template <int D, bool Simd, class Level>
+[[gnu::always_inline]] inline std::size_t query_levels(const Level* levels, std::size_t n_levels, const Vec<D>& xi,
+                                                       double hi, double kappa, uint32_t self,
+                                                       std::vector<uint32_t>& out, std::size_t used) {
+  for (std::size_t l = 0; l < n_levels; ++l) {
+    const Level& L = levels[l];
     const double R = kappa * 0.5 * (hi + L.h_max);
     int lo[D], up[D];
     bool empty = false;
@@ -181,9 +187,12 @@ std::size_t NeighbourSearch<D>::query(std::size_t i, std::vector<uint32_t>& out,
       // the vector form's slack
       const std::size_t need = used + (e - s) + kRowScanSlack;
       if (need > out.size()) out.resize(std::max(out.size() + out.size() / 4, need + 2048));
-      const std::size_t kk = scan_row<D>(xi, hi, 0.5 * kappa, static_cast<uint32_t>(i), xc, L.hs.data(),
-                                         L.particles.data(), s, e, out.data(), used);
-      used = kk;
+#ifdef BLASTSPH_HAVE_AVX512
+      if constexpr (Simd)
+        used = scan_row_avx512<D>(xi, hi, 0.5 * kappa, self, xc, L.hs.data(), L.particles.data(), s, e, out.data(), used);
+      else
+#endif
+        used = scan_row<D>(xi, hi, 0.5 * kappa, self, xc, L.hs.data(), L.particles.data(), s, e, out.data(), used);
       int k = 1;
       for (; k < D; ++k) {
         if (++idx[k] <= up[k]) break;
@@ -193,6 +202,28 @@ std::size_t NeighbourSearch<D>::query(std::size_t i, std::vector<uint32_t>& out,
     }
   }
   return used;
+}
+
+#ifdef BLASTSPH_HAVE_AVX512
+template <int D, class Level>
+BLASTSPH_AVX512 std::size_t query_levels_avx512(const Level* levels, std::size_t n_levels, const Vec<D>& xi, double hi,
+                                                double kappa, uint32_t self, std::vector<uint32_t>& out,
+                                                std::size_t used) {
+  return query_levels<D, true>(levels, n_levels, xi, hi, kappa, self, out, used);
+}
+#endif
+
+}  // namespace
+
+template <int D>
+std::size_t NeighbourSearch<D>::query(std::size_t i, std::vector<uint32_t>& out, std::size_t used) const {
+  const Vec<D> xi = (*xq_)[i];
+  const double hi = (*hq_)[i];
+  const auto self = static_cast<uint32_t>(i);
+#ifdef BLASTSPH_HAVE_AVX512
+  if (simd_) return query_levels_avx512<D>(levels_.data(), n_levels_, xi, hi, kappa_, self, out, used);
+#endif
+  return query_levels<D, false>(levels_.data(), n_levels_, xi, hi, kappa_, self, out, used);
 }
 
 template <int D>

@@ -36,7 +36,7 @@ class NeighbourSearch {
     if (this == &o) return *this;
     levels_ = o.levels_; n_levels_ = o.n_levels_; members_ = o.members_;
     ends_ = o.ends_; total_pairs_ = o.total_pairs_; block_lists_ = o.block_lists_;
-    n_ = o.n_; store_ = o.store_; xq_ = o.xq_; hq_ = o.hq_; aq_ = o.aq_; kappa_ = o.kappa_;
+    n_ = o.n_; store_ = o.store_; simd_ = o.simd_; xq_ = o.xq_; hq_ = o.hq_; aq_ = o.aq_; kappa_ = o.kappa_;
     block_data_.resize(o.block_data_.size());
     for (std::size_t b = 0; b < block_data_.size(); ++b) block_data_[b] = block_lists_[b].data();
     return *this;
@@ -86,6 +86,9 @@ class NeighbourSearch {
   std::size_t bytes() const;
 
  private:
+  /// One level of the hierarchy: a uniform grid over the particles of one
+  /// range of h, the particles sorted by cell (neighbours.cpp).
+ public:
   struct Level {
     double h_max = 0.0;
     double cell = 0.0;
@@ -96,6 +99,8 @@ class NeighbourSearch {
     std::vector<double> xc[D];         // coordinate k of the particles in cell order (contiguous reads)
     std::vector<double> hs;            // h in cell order
   };
+
+ private:
   std::vector<Level> levels_;  // pool; the first n_levels_ are in use
   std::size_t n_levels_ = 0;
   std::vector<std::vector<uint32_t>> members_;  // scratch: particles per level
@@ -112,6 +117,7 @@ class NeighbourSearch {
   const std::vector<double>* hq_ = nullptr;
   const std::vector<int32_t>* aq_ = nullptr;
   double kappa_ = 0.0;
+  bool simd_ = false;  // the AVX-512 row scan (core/simd.hpp), decided at build
   /// Append the neighbours of active particle i to out[used, ...); returns the new end.
   std::size_t query(std::size_t i, std::vector<uint32_t>& out, std::size_t used) const;
 };

@@ -53,6 +53,10 @@ struct NumericsConfig {
   EnergyEquation energy_equation = EnergyEquation::symmetric;
   int shepard_every = 0;          ///< 0 = off
   int reorder_every = 20;         ///< space-filling-curve reorder period [steps]
+  /// Keep the neighbour lists even where one pair pass reads them (no deck
+  /// key: the benchmark sets it, so that the rates stage is the pair loop
+  /// alone and the query is timed in the neighbour stage; docs/performance.md).
+  bool keep_neighbour_lists = false;
   double t_end = 0.0;
   double dt_min = 1e-14;          ///< below this the run stops (dt collapse)
   double dt_max = std::numeric_limits<double>::infinity();

@@ -167,7 +167,7 @@ bool Solver<G, K>::store_lists() const {
   // kept, ~4 bytes per pair less (docs/performance.md); every other set-up
   // reads the lists more than once (summation density then rates, the solid
   // stage, the wall's extrapolation, the rz stages)
-  return G::axisymmetric || cfg_.density != DensityModel::continuity || solid_ || !cfg_.walls.empty();
+  return cfg_.keep_neighbour_lists || G::axisymmetric || cfg_.density != DensityModel::continuity || solid_ || !cfg_.walls.empty();
 }
 
 template <class G, class K>

@@ -27,6 +27,7 @@
 #include "blastsph/physics/energy.hpp"
 #include "blastsph/physics/momentum.hpp"
 #include "blastsph/physics/smoothing_length.hpp"
+#include "blastsph/solver/block_pairs_avx512.hpp"
 #include "blastsph/solver/config.hpp"
 
 namespace blastsph {
@@ -74,6 +75,7 @@ std::size_t stage_rates_blocks(Particles<G::dim>& P, const NeighbourSearch<G::di
   const bool continuity = cfg.density == DensityModel::continuity;
   const bool benz = cfg.h_model == physics::HModel::benz;
   const std::size_t block = pair_block_size(n);
+  [[maybe_unused]] const bool simd = kernel::KernelAvx512<K>::available && use_avx512();
   const auto nblocks = static_cast<std::ptrdiff_t>((n + block - 1) / block);
   std::size_t evaluations = 0;
 #pragma omp parallel for schedule(dynamic, 1) reduction(+ : evaluations) if (n > kOmpMinParticles)
@@ -82,7 +84,7 @@ std::size_t stage_rates_blocks(Particles<G::dim>& P, const NeighbourSearch<G::di
     // the block's sums, per thread (kept between calls)
     static thread_local std::vector<Vec<D>> acc;
     static thread_local std::vector<double> de, cont, mu;
-    static thread_local std::vector<uint32_t> nb;
+    static thread_local std::vector<uint32_t> nb, ev, evc;
     acc.assign(i1 - i0, Vec<D>{});
     de.assign(i1 - i0, 0.0);
     cont.assign(i1 - i0, 0.0);
@@ -97,7 +99,26 @@ std::size_t stage_rates_blocks(Particles<G::dim>& P, const NeighbourSearch<G::di
       Vec<D> a{};
       double dei = 0.0, conti = 0.0, mui = 0.0;
       const auto nbr = ns.neighbours(i, nb);
-      for (const uint32_t* it = nbr.begin(); it != nbr.end(); ++it) {
+      const uint32_t* first = nbr.begin();
+      const uint32_t* last = nbr.end();
+#ifdef BLASTSPH_HAVE_AVX512
+      // the plain pairs eight at a time (block_pairs_avx512.hpp); the loop
+      // below then takes only the contact pairs it leaves
+      if constexpr (kernel::KernelAvx512<K>::available) {
+        if (simd) {
+          const PairSumsI s = block_pairs_avx512<D, K>(P, pr, mr, i, i0, i1, first, static_cast<std::size_t>(last - first),
+                                                       alpha, beta, own_pressure, contact, ev, evc, acc.data(),
+                                                       de.data(), cont.data(), mu.data(), evaluations);
+          for (int k = 0; k < D; ++k) a[k] = s.a[k];
+          dei = s.de;
+          conti = s.cont;
+          mui = s.mu;
+          first = evc.data();
+          last = first + s.n_contact;
+        }
+      }
+#endif
+      for (const uint32_t* it = first; it != last; ++it) {
         const uint32_t j = *it;
         const bool in_block = j >= i0 && j < i1;
         const bool plain = !contact || P.mat[j] == mati;

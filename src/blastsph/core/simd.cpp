@@ -1,0 +1,36 @@
+#include "blastsph/core/simd.hpp"
+
+#include <atomic>
+#include <cstdlib>
+#include <cstring>
+
+namespace blastsph {
+
+bool cpu_has_avx512() {
+#ifdef BLASTSPH_HAVE_AVX512
+  static const bool yes = [] {
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
+           __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512dq");
+  }();
+  return yes;
+#else
+  return false;
+#endif
+}
+
+namespace {
+std::atomic<bool>& avx512_flag() {
+  static std::atomic<bool> on{[] {
+    const char* env = std::getenv("BLASTSPH_SIMD");
+    return cpu_has_avx512() && !(env && std::strcmp(env, "off") == 0);
+  }()};
+  return on;
+}
+}  // namespace
+
+bool use_avx512() { return avx512_flag().load(std::memory_order_relaxed); }
+
+void set_avx512(bool on) { avx512_flag().store(on && cpu_has_avx512(), std::memory_order_relaxed); }
+
+}  // namespace blastsph

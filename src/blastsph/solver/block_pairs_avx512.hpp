@@ -1,0 +1,167 @@
+#pragma once
+/// \file block_pairs_avx512.hpp
+/// The pair sums of one particle in the block-symmetric force loop
+/// (stage_rates_blocks.hpp) for eight neighbours at a time with AVX-512,
+/// chosen at run time on a CPU that has it (core/simd.hpp;
+/// docs/performance.md, "Vector loops"). The same terms as the scalar loop, pair for pair:
+/// momentum (docs/theory/sph.md 6), energy (7), continuity (4), Monaghan
+/// viscosity (8) and its mu for the step limit. Steps:
+/// 1. the neighbours whose pair was already evaluated from the other side
+///    (same block, j < i) are dropped, the rest compressed into a list;
+/// 2. eight at a time: the neighbours' fields gathered, the pair terms
+///    computed in lanes (kernel branches and the viscosity's v.x < 0 as
+///    masks), i's sums kept in vector accumulators;
+/// 3. the j halves of in-block pairs added to the block's sums lane by lane
+///    (scalar stores: no conflict handling needed, and faster than scatters).
+/// The sums over i's neighbours come in another order than in the scalar
+/// loop (eight partial sums), so results agree to rounding, not bit for bit.
+/// Contact pairs (two materials, interface = "contact") are handed back
+/// to the caller's scalar loop; the caller checks
+/// kernel::KernelAvx512<K>::available.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "blastsph/core/kernel_avx512.hpp"
+#include "blastsph/core/particles.hpp"
+
+namespace blastsph {
+
+#ifdef BLASTSPH_HAVE_AVX512
+/// Particle i's own sums (returned) and the j halves added into the block's
+/// arrays acc, de, cont, mu (indexed j - i0). Returns the number of pairs
+/// evaluated. ev: scratch of the caller's thread.
+struct PairSumsI {
+  double a[3];
+  double de, cont, mu;
+  std::size_t n_contact;  ///< contact pairs left in evc for the scalar loop
+};
+
+template <int D, class K>
+BLASTSPH_AVX512 PairSumsI block_pairs_avx512(const Particles<D>& P, const double* pr, const double* mr, std::size_t i,
+                             std::size_t i0, std::size_t i1, const uint32_t* nb, std::size_t m, double alpha,
+                             double beta, bool own_pressure, bool contact, std::vector<uint32_t>& ev,
+                             std::vector<uint32_t>& evc, Vec<D>* acc, double* de, double* cont, double* mu,
+                             std::size_t& evaluations) {
+  // 1. drop j in [i0, i) ((j - i0) < (i - i0), unsigned); with the contact
+  // interface the pairs of two materials go to evc instead
+  if (ev.size() < m + 16) ev.resize(m + 64);
+  if (contact && evc.size() < m + 16) evc.resize(m + 64);
+  std::size_t ne = 0, nc = 0;
+  {
+    const __m512i vi0 = _mm512_set1_epi32(static_cast<int>(i0));
+    const __m512i vdone = _mm512_set1_epi32(static_cast<int>(i - i0));
+    const __m512i vmat = _mm512_set1_epi32(P.mat[i]);
+    for (std::size_t a = 0; a < m; a += 16) {
+      const std::size_t rem = m - a;
+      const __mmask16 lm = rem >= 16 ? static_cast<__mmask16>(0xFFFF) : static_cast<__mmask16>((1u << rem) - 1u);
+      const __m512i j = _mm512_maskz_loadu_epi32(lm, nb + a);
+      __mmask16 keep = _mm512_mask_cmpge_epu32_mask(lm, _mm512_sub_epi32(j, vi0), vdone);
+      if (contact) {
+        const __m512i mj = _mm512_mask_i32gather_epi32(vmat, lm, j, P.mat.data(), 4);
+        const __mmask16 other = _mm512_mask_cmpneq_epi32_mask(lm, mj, vmat);
+        if (other) {
+          keep &= static_cast<__mmask16>(~other);
+          _mm512_storeu_si512(evc.data() + nc, _mm512_maskz_compress_epi32(other, j));
+          nc += static_cast<std::size_t>(__builtin_popcount(static_cast<unsigned>(other)));
+        }
+      }
+      _mm512_storeu_si512(ev.data() + ne, _mm512_maskz_compress_epi32(keep, j));
+      ne += static_cast<std::size_t>(__builtin_popcount(static_cast<unsigned>(keep)));
+    }
+  }
+  evaluations += ne;
+
+  // 2. the pairs, eight at a time
+  const double* const xb = reinterpret_cast<const double*>(P.x.data());
+  const double* const vb = reinterpret_cast<const double*>(P.v.data());
+  const Vec<D> xi = P.x[i], vi = P.v[i];
+  const double hi = P.h[i], rhoi = P.rho[i], ci = P.c[i], mi = P.m[i], pri = pr[i], mri = mr[i];
+  const __m512d zero = _mm512_setzero_pd(), half = _mm512_set1_pd(0.5);
+  const __m512d vhi = _mm512_set1_pd(hi), vrhoi = _mm512_set1_pd(rhoi), vci = _mm512_set1_pd(ci);
+  const __m512d vpri = _mm512_set1_pd(pri), vmi = _mm512_set1_pd(mi), vmri = _mm512_set1_pd(mri);
+  const __m512d valpha = _mm512_set1_pd(alpha), vbeta = _mm512_set1_pd(beta);
+  const __m256i vi0 = _mm256_set1_epi32(static_cast<int>(i0));
+  const __m256i vblock = _mm256_set1_epi32(static_cast<int>(i1 - i0));
+  __m512d sa[D], sde = zero, scont = zero, smu = zero;
+  for (int k = 0; k < D; ++k) sa[k] = zero;
+  alignas(64) double tj[D + 3][8];
+  alignas(32) uint32_t lj[8];
+  for (std::size_t a = 0; a < ne; a += 8) {
+    const std::size_t rem = ne - a;
+    const __mmask8 lm = rem >= 8 ? static_cast<__mmask8>(0xFF) : static_cast<__mmask8>((1u << rem) - 1u);
+    const __m256i j = _mm256_maskz_loadu_epi32(lm, ev.data() + a);
+    const __m256i jd = _mm256_mullo_epi32(j, _mm256_set1_epi32(D));
+    __m512d xij[D], vij[D];
+    for (int k = 0; k < D; ++k) {
+      xij[k] = _mm512_sub_pd(_mm512_set1_pd(xi[k]), _mm512_mask_i32gather_pd(zero, lm, jd, xb + k, 8));
+      vij[k] = _mm512_sub_pd(_mm512_set1_pd(vi[k]), _mm512_mask_i32gather_pd(zero, lm, jd, vb + k, 8));
+    }
+    __m512d r2 = _mm512_mul_pd(xij[0], xij[0]);
+    for (int k = 1; k < D; ++k) r2 = _mm512_fmadd_pd(xij[k], xij[k], r2);
+    const __m512d r = _mm512_sqrt_pd(r2);
+    const __mmask8 ok = _mm512_mask_cmp_pd_mask(lm, r, zero, _CMP_GT_OQ);  // r <= 0: no pair
+    const __m512d hij = _mm512_mul_pd(half, _mm512_add_pd(vhi, _mm512_mask_i32gather_pd(vhi, lm, j, P.h.data(), 8)));
+    const __m512d ih = _mm512_div_pd(_mm512_set1_pd(1.0), hij);
+    const __m512d dwdr = kernel::KernelAvx512<K>::dw_ih(r, ih);
+    const __m512d g = _mm512_maskz_div_pd(ok, dwdr, r);  // grad W = (dW/dr / r) x_ij
+    __m512d gradw[D];
+    __m512d vg = zero, vx = zero;
+    for (int k = 0; k < D; ++k) {
+      gradw[k] = _mm512_mul_pd(g, xij[k]);
+      vg = _mm512_fmadd_pd(vij[k], gradw[k], vg);
+      vx = _mm512_fmadd_pd(vij[k], xij[k], vx);
+    }
+    // Monaghan viscosity, approaching pairs only
+    const __m512d cj = _mm512_mask_i32gather_pd(vci, lm, j, P.c.data(), 8);
+    const __m512d rhoj = _mm512_mask_i32gather_pd(vrhoi, lm, j, P.rho.data(), 8);
+    const __mmask8 appr = _mm512_mask_cmp_pd_mask(ok, vx, zero, _CMP_LT_OQ);
+    const __m512d den = _mm512_fmadd_pd(_mm512_mul_pd(_mm512_set1_pd(0.01), hij), hij, r2);
+    const __m512d muv = _mm512_maskz_div_pd(appr, _mm512_mul_pd(hij, vx), den);
+    const __m512d cij = _mm512_mul_pd(half, _mm512_add_pd(vci, cj));
+    const __m512d rhoij = _mm512_mul_pd(half, _mm512_add_pd(vrhoi, rhoj));
+    const __m512d num = _mm512_fmadd_pd(_mm512_mul_pd(vbeta, muv), muv, _mm512_mul_pd(_mm512_mul_pd(valpha, cij), _mm512_sub_pd(zero, muv)));
+    const __m512d pi = _mm512_maskz_div_pd(appr, num, rhoij);
+    const __m512d mu_pos = _mm512_sub_pd(zero, muv);  // |mu| (0 where not approaching)
+    smu = _mm512_max_pd(smu, mu_pos);
+    // momentum, energy, continuity
+    const __m512d prj = _mm512_mask_i32gather_pd(zero, lm, j, pr, 8);
+    const __m512d mj = _mm512_mask_i32gather_pd(zero, lm, j, P.m.data(), 8);
+    const __m512d mrj = _mm512_mask_i32gather_pd(zero, lm, j, mr, 8);
+    const __m512d f = _mm512_add_pd(_mm512_add_pd(vpri, prj), pi);
+    const __m512d mjf = _mm512_mul_pd(mj, f);
+    for (int k = 0; k < D; ++k) sa[k] = _mm512_mask3_fnmadd_pd(mjf, gradw[k], sa[k], ok);
+    const __m512d epi = own_pressure ? _mm512_add_pd(vpri, vpri) : _mm512_add_pd(vpri, prj);
+    sde = _mm512_mask3_fmadd_pd(_mm512_mul_pd(_mm512_mul_pd(half, mj), _mm512_add_pd(epi, pi)), vg, sde, ok);
+    scont = _mm512_mask3_fmadd_pd(mrj, vg, scont, ok);
+    // 3. j halves of the in-block pairs (j > i there)
+    const __m256i jl = _mm256_sub_epi32(j, vi0);
+    const __mmask8 inb = _mm256_mask_cmplt_epu32_mask(ok, jl, vblock);
+    if (!inb) continue;
+    const __m512d mif = _mm512_mul_pd(vmi, f);
+    for (int k = 0; k < D; ++k) _mm512_store_pd(tj[k], _mm512_mul_pd(mif, gradw[k]));
+    const __m512d epj = own_pressure ? _mm512_add_pd(prj, prj) : _mm512_add_pd(prj, vpri);
+    _mm512_store_pd(tj[D], _mm512_mul_pd(_mm512_mul_pd(_mm512_mul_pd(half, vmi), _mm512_add_pd(epj, pi)), vg));
+    _mm512_store_pd(tj[D + 1], _mm512_mul_pd(vmri, vg));
+    _mm512_store_pd(tj[D + 2], mu_pos);
+    _mm256_store_si256(reinterpret_cast<__m256i*>(lj), jl);
+    for (unsigned bits = inb; bits; bits &= bits - 1) {
+      const int l = __builtin_ctz(bits);
+      const uint32_t q = lj[l];
+      for (int k = 0; k < D; ++k) acc[q][k] += tj[k][l];
+      de[q] += tj[D][l];
+      cont[q] += tj[D + 1][l];
+      mu[q] = mu[q] > tj[D + 2][l] ? mu[q] : tj[D + 2][l];
+    }
+  }
+  PairSumsI s{};
+  for (int k = 0; k < D; ++k) s.a[k] = _mm512_reduce_add_pd(sa[k]);
+  s.de = _mm512_reduce_add_pd(sde);
+  s.cont = _mm512_reduce_add_pd(scont);
+  s.mu = _mm512_reduce_max_pd(smu);
+  s.n_contact = nc;
+  return s;
+}
+#endif
+
+}  // namespace blastsph
