@@ -8,7 +8,8 @@
 /// viscosity (8) and its mu for the step limit. Steps:
 /// 1. the neighbours whose pair was already evaluated from the other side
 ///    (same block, j < i) are dropped, the rest compressed into a list;
-/// 2. eight at a time: the neighbours' fields gathered, the pair terms
+/// 2. eight at a time: the neighbours' fields loaded (x and v with one
+///    load each and a transpose, the others gathered), the pair terms
 ///    computed in lanes (kernel branches and the viscosity's v.x < 0 as
 ///    masks), i's sums kept in vector accumulators;
 /// 3. the j halves of in-block pairs added to the block's sums lane by lane
@@ -36,6 +37,33 @@ struct PairSumsI {
   double de, cont, mu;
   std::size_t n_contact;  ///< contact pairs left in evc for the scalar loop
 };
+
+/// The first four doubles of the records base[stride j], j = idx[0..8), as
+/// four eight-lane vectors (out[c] = component c of the eight records): one
+/// masked load per j (`load` = the components to read: 0x7 for a 3-vector,
+/// whose fourth lane is then 0; lanes >= n read nothing and give 0) and a
+/// transpose in registers. Cheaper than a gather per component.
+BLASTSPH_AVX512 inline void load4_transposed(const double* base, std::size_t stride, __mmask8 load,
+                                             const uint32_t* idx, std::size_t n, __m512d out[4]) {
+  __m256d a[8];
+  for (int l = 0; l < 8; ++l) {
+    const bool in = static_cast<std::size_t>(l) < n;
+    a[l] = _mm256_maskz_loadu_pd(in ? load : static_cast<__mmask8>(0), base + stride * (in ? idx[l] : 0u));
+  }
+  // pairs of records per register: [c0 c1 c2 c3 | c0 c1 c2 c3]
+  const __m512d A = _mm512_insertf64x4(_mm512_castpd256_pd512(a[0]), a[1], 1);
+  const __m512d B = _mm512_insertf64x4(_mm512_castpd256_pd512(a[2]), a[3], 1);
+  const __m512d C = _mm512_insertf64x4(_mm512_castpd256_pd512(a[4]), a[5], 1);
+  const __m512d E = _mm512_insertf64x4(_mm512_castpd256_pd512(a[6]), a[7], 1);
+  const __m512i c01 = _mm512_setr_epi64(0, 4, 8, 12, 1, 5, 9, 13);  // component 0 of 4 records, then 1
+  const __m512i c23 = _mm512_setr_epi64(2, 6, 10, 14, 3, 7, 11, 15);
+  const __m512d t0 = _mm512_permutex2var_pd(A, c01, B), t1 = _mm512_permutex2var_pd(A, c23, B);
+  const __m512d u0 = _mm512_permutex2var_pd(C, c01, E), u1 = _mm512_permutex2var_pd(C, c23, E);
+  out[0] = _mm512_shuffle_f64x2(t0, u0, 0x44);
+  out[1] = _mm512_shuffle_f64x2(t0, u0, 0xEE);
+  out[2] = _mm512_shuffle_f64x2(t1, u1, 0x44);
+  out[3] = _mm512_shuffle_f64x2(t1, u1, 0xEE);
+}
 
 template <int D, class K>
 BLASTSPH_AVX512 PairSumsI block_pairs_avx512(const Particles<D>& P, const double* pr, const double* mr, std::size_t i,
@@ -93,9 +121,19 @@ BLASTSPH_AVX512 PairSumsI block_pairs_avx512(const Particles<D>& P, const double
     const __m256i j = _mm256_maskz_loadu_epi32(lm, ev.data() + a);
     const __m256i jd = _mm256_mullo_epi32(j, _mm256_set1_epi32(D));
     __m512d xij[D], vij[D];
-    for (int k = 0; k < D; ++k) {
-      xij[k] = _mm512_sub_pd(_mm512_set1_pd(xi[k]), _mm512_mask_i32gather_pd(zero, lm, jd, xb + k, 8));
-      vij[k] = _mm512_sub_pd(_mm512_set1_pd(vi[k]), _mm512_mask_i32gather_pd(zero, lm, jd, vb + k, 8));
+    if constexpr (D == 3) {  // one 3-lane load per neighbour and a transpose (cheaper than 6 gathers)
+      __m512d xj[4], vj[4];
+      load4_transposed(xb, 3, 0x7, ev.data() + a, rem, xj);
+      load4_transposed(vb, 3, 0x7, ev.data() + a, rem, vj);
+      for (int k = 0; k < D; ++k) {
+        xij[k] = _mm512_sub_pd(_mm512_set1_pd(xi[k]), xj[k]);
+        vij[k] = _mm512_sub_pd(_mm512_set1_pd(vi[k]), vj[k]);
+      }
+    } else {
+      for (int k = 0; k < D; ++k) {
+        xij[k] = _mm512_sub_pd(_mm512_set1_pd(xi[k]), _mm512_mask_i32gather_pd(zero, lm, jd, xb + k, 8));
+        vij[k] = _mm512_sub_pd(_mm512_set1_pd(vi[k]), _mm512_mask_i32gather_pd(zero, lm, jd, vb + k, 8));
+      }
     }
     __m512d r2 = _mm512_mul_pd(xij[0], xij[0]);
     for (int k = 1; k < D; ++k) r2 = _mm512_fmadd_pd(xij[k], xij[k], r2);

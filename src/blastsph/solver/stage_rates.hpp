@@ -64,7 +64,7 @@ std::size_t stage_rates(Particles<G::dim>& P, const NeighbourSearch<G::dim>& ns,
   // one alpha and beta, no wall: each pair once within blocks
   // (stage_rates_blocks.hpp, docs/performance.md)
   if (uniform_av && !wall_acc && wall_begin == std::numeric_limits<std::size_t>::max() && !mats.empty()) {
-    return stage_rates_blocks<G, K>(P, ns, cfg, n_real, pr, mr, mats[0].alpha, mats[0].beta);
+    return stage_rates_blocks<G, K>(P, ns, cfg, n_real, pr, mr, mats[0].alpha, mats[0].beta, mats.size());
   }
   std::size_t evaluations = 0;
   // guided: each thread starts on a long run of consecutive (curve-ordered)

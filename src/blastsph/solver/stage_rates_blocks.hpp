@@ -64,13 +64,16 @@ ContactTerms contact_terms(const Particles<D>& P, std::size_t i, uint32_t j, con
 
 /// Rates of the real particles P[0, n_real) with one alpha and beta for all
 /// materials and no wall; pr = p/rho^2 and mr = m/rho per particle (ghosts
-/// included). Returns the number of pair evaluations.
+/// included); n_materials = the run's number of materials. Returns the
+/// number of pair evaluations.
 template <class G, class K>
 std::size_t stage_rates_blocks(Particles<G::dim>& P, const NeighbourSearch<G::dim>& ns, const NumericsConfig& cfg,
-                        std::size_t n_real, const double* pr, const double* mr, double alpha, double beta) {
+                        std::size_t n_real, const double* pr, const double* mr, double alpha, double beta,
+                        std::size_t n_materials) {
   constexpr int D = G::dim;
   const std::size_t n = n_real;
-  const bool contact = cfg.interface == InterfaceModel::contact;
+  // with one material there is no contact pair (and no material read per pair)
+  const bool contact = cfg.interface == InterfaceModel::contact && n_materials > 1;
   const bool own_pressure = cfg.energy_equation == EnergyEquation::own_pressure;
   const bool continuity = cfg.density == DensityModel::continuity;
   const bool benz = cfg.h_model == physics::HModel::benz;
