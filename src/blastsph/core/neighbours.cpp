@@ -14,6 +14,9 @@ namespace blastsph {
 
 namespace {
 
+/// Below this many particles the build's loops stay on one thread.
+constexpr std::size_t kParallelBuild = 20000;
+
 template <int D>
 void bounding_box(const std::vector<Vec<D>>& x, const std::vector<uint32_t>& ids, Vec<D>& lo,
                   Vec<D>& hi) {
@@ -21,11 +24,22 @@ void bounding_box(const std::vector<Vec<D>>& x, const std::vector<uint32_t>& ids
     lo[k] = std::numeric_limits<double>::max();
     hi[k] = -std::numeric_limits<double>::max();
   }
-  for (uint32_t i : ids)
+  const auto n = static_cast<std::ptrdiff_t>(ids.size());
+#pragma omp parallel if (ids.size() > kParallelBuild)
+  {
+    Vec<D> l = lo, u = hi;
+#pragma omp for schedule(static) nowait
+    for (std::ptrdiff_t a = 0; a < n; ++a)
+      for (int k = 0; k < D; ++k) {
+        l[k] = std::min(l[k], x[ids[a]][k]);
+        u[k] = std::max(u[k], x[ids[a]][k]);
+      }
+#pragma omp critical(blastsph_bounding_box)
     for (int k = 0; k < D; ++k) {
-      lo[k] = std::min(lo[k], x[i][k]);
-      hi[k] = std::max(hi[k], x[i][k]);
+      lo[k] = std::min(lo[k], l[k]);
+      hi[k] = std::max(hi[k], u[k]);
     }
+  }
 }
 
 }  // namespace
@@ -55,8 +69,12 @@ void NeighbourSearch<D>::build(const std::vector<Vec<D>>& x, const std::vector<d
   if (block_lists_.size() < nblocks) block_lists_.resize(nblocks);
   block_data_.assign(nblocks, nullptr);
   for (std::size_t b = 0; b < nblocks; ++b) block_data_[b] = block_lists_[b].data();
+  // the per-particle parts of the build run on the threads; the counting
+  // sort's histogram and scatter stay serial (docs/performance.md)
+  const auto ni = static_cast<std::ptrdiff_t>(n);
   double h_min = std::numeric_limits<double>::max();
-  for (std::size_t i = 0; i < n; ++i)
+#pragma omp parallel for reduction(min : h_min) schedule(static) if (n > kParallelBuild)
+  for (std::ptrdiff_t i = 0; i < ni; ++i)
     if (active[i]) h_min = std::min(h_min, h[i]);
   if (h_min == std::numeric_limits<double>::max()) return;
 
@@ -65,18 +83,25 @@ void NeighbourSearch<D>::build(const std::vector<Vec<D>>& x, const std::vector<d
   auto& members = members_;
   members.resize(max_levels);
   for (auto& m : members) m.clear();
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!active[i]) continue;
-    int lvl = static_cast<int>(std::floor(std::log2(h[i] / h_min)));
-    lvl = std::clamp(lvl, 0, max_levels - 1);
-    members[lvl].push_back(static_cast<uint32_t>(i));
+  level_of_.resize(n);
+#pragma omp parallel for schedule(static) if (n > kParallelBuild)
+  for (std::ptrdiff_t i = 0; i < ni; ++i) {
+    // h < 2 h_min (the common single level) needs no logarithm
+    const double ratio = h[i] / h_min;
+    const int lvl = ratio < 2.0 ? 0 : static_cast<int>(std::floor(std::log2(ratio)));
+    level_of_[i] = active[i] ? static_cast<uint8_t>(std::clamp(lvl, 0, max_levels - 1)) : uint8_t{255};
   }
+  for (std::size_t i = 0; i < n; ++i)
+    if (level_of_[i] != 255) members[level_of_[i]].push_back(static_cast<uint32_t>(i));
   for (auto& ids : members) {
     if (ids.empty()) continue;
     if (n_levels_ == levels_.size()) levels_.emplace_back();
     Level& L = levels_[n_levels_++];  // reused: its arrays keep their memory
-    L.h_max = 0.0;
-    for (uint32_t i : ids) L.h_max = std::max(L.h_max, h[i]);
+    const auto nl = static_cast<std::ptrdiff_t>(ids.size());
+    double h_max = 0.0;
+#pragma omp parallel for reduction(max : h_max) schedule(static) if (ids.size() > kParallelBuild)
+    for (std::ptrdiff_t a = 0; a < nl; ++a) h_max = std::max(h_max, h[ids[a]]);
+    L.h_max = h_max;
     Vec<D> lo, hi;
     bounding_box(x, ids, lo, hi);
     // half-support cells: a query spans ~5 cells per axis, scanning ~3.7x the
@@ -99,7 +124,8 @@ void NeighbourSearch<D>::build(const std::vector<Vec<D>>& x, const std::vector<d
     // counting sort of the level's particles by cell
     std::vector<uint32_t> cell_of(ids.size());
     L.cell_start.assign(ncell + 1, 0);
-    for (std::size_t a = 0; a < ids.size(); ++a) {
+#pragma omp parallel for schedule(static) if (ids.size() > kParallelBuild)
+    for (std::ptrdiff_t a = 0; a < nl; ++a) {
       std::size_t c = 0;
       for (int k = D - 1; k >= 0; --k) {
         int ck = static_cast<int>((x[ids[a]][k] - lo[k]) / L.cell);
@@ -107,15 +133,16 @@ void NeighbourSearch<D>::build(const std::vector<Vec<D>>& x, const std::vector<d
         c = c * static_cast<std::size_t>(L.dims[k]) + static_cast<std::size_t>(ck);
       }
       cell_of[a] = static_cast<uint32_t>(c);
-      ++L.cell_start[c + 1];
     }
+    for (std::size_t a = 0; a < ids.size(); ++a) ++L.cell_start[cell_of[a] + 1];
     for (std::size_t c = 0; c < ncell; ++c) L.cell_start[c + 1] += L.cell_start[c];
     L.particles.resize(ids.size());
     std::vector<uint32_t> fill(L.cell_start.begin(), L.cell_start.end() - 1);
     for (std::size_t a = 0; a < ids.size(); ++a) L.particles[fill[cell_of[a]]++] = ids[a];
     for (int k = 0; k < D; ++k) L.xc[k].resize(ids.size());
     L.hs.resize(ids.size());
-    for (std::size_t a = 0; a < ids.size(); ++a) {
+#pragma omp parallel for schedule(static) if (ids.size() > kParallelBuild)
+    for (std::ptrdiff_t a = 0; a < nl; ++a) {
       for (int k = 0; k < D; ++k) L.xc[k][a] = x[L.particles[a]][k];
       L.hs[a] = h[L.particles[a]];
     }

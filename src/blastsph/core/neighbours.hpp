@@ -34,7 +34,7 @@ class NeighbourSearch {
   NeighbourSearch(const NeighbourSearch& o) { *this = o; }
   NeighbourSearch& operator=(const NeighbourSearch& o) {
     if (this == &o) return *this;
-    levels_ = o.levels_; n_levels_ = o.n_levels_; members_ = o.members_;
+    levels_ = o.levels_; n_levels_ = o.n_levels_; members_ = o.members_; level_of_ = o.level_of_;
     ends_ = o.ends_; total_pairs_ = o.total_pairs_; block_lists_ = o.block_lists_;
     n_ = o.n_; store_ = o.store_; simd_ = o.simd_; xq_ = o.xq_; hq_ = o.hq_; aq_ = o.aq_; kappa_ = o.kappa_;
     block_data_.resize(o.block_data_.size());
@@ -104,6 +104,7 @@ class NeighbourSearch {
   std::vector<Level> levels_;  // pool; the first n_levels_ are in use
   std::size_t n_levels_ = 0;
   std::vector<std::vector<uint32_t>> members_;  // scratch: particles per level
+  std::vector<uint8_t> level_of_;  // scratch: level of each particle (255: inactive)
   std::vector<uint32_t> ends_;  // per particle: end of its list, local to its block
   std::size_t total_pairs_ = 0;
   // the lists of each block, kept between builds so that their memory is

@@ -275,6 +275,16 @@ double Solver<G, K>::energy_error() const {
 
 template <class G, class K>
 void Solver<G, K>::deactivate_outside(bool book_step_start) {
+  // the threads look for a leaver first (most steps have none); the booking
+  // below stays serial, so its sums come in the same order on any thread count
+  const auto n = static_cast<std::ptrdiff_t>(P_.size());
+  int any = 0;
+#pragma omp parallel for reduction(| : any) schedule(static) if (n > kOmpMinParticles)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    if (!P_.active[i]) continue;
+    for (int k = 0; k < D; ++k) any |= (P_.x[i][k] >= box_lo_[k] && P_.x[i][k] <= box_hi_[k]) ? 0 : 1;  // NaN: out
+  }
+  if (!any) return;
   for (std::size_t i = 0; i < P_.size(); ++i) {
     if (!P_.active[i]) continue;
     bool inside = true;
