@@ -1,6 +1,7 @@
 #include "blastsph/driver/run_driver.hpp"
 
 #include "blastsph/core/build_info.hpp"
+#include "blastsph/core/simd.hpp"
 
 #include <omp.h>
 
@@ -164,13 +165,17 @@ int drive(ParsedDeck& parsed, const RunOptions& opt, const std::string& deck_tex
     return gathered;
   };
   const int threads = omp_get_max_threads();
-  say(fmt::format("blastsph {} (git {}); deck {}; geometry {}; {} particles; {} threads; {} MPI rank(s)",
+  // which form of the vector loops runs (core/simd.hpp): results agree to
+  // rounding, not bit for bit, so a run records it
+  const char* vector_loops = use_avx512() ? "avx512" : "scalar";
+  say(fmt::format("blastsph {} (git {}); deck {}; geometry {}; {} particles; {} threads; {} MPI rank(s); "
+                  "vector loops {}",
                   BLASTSPH_VERSION, git_hash(), spec.deck_file, spec.geometry, sim.particles.size(), threads,
-                  comm::size()));
+                  comm::size(), vector_loops));
   io::JsonObject summary;
   summary.set("status", "running").set("deck", spec.deck_file).set("geometry", spec.geometry);
   summary.set("particles", static_cast<std::int64_t>(sim.particles.size())).set("threads", threads);
-  summary.set("ranks", comm::size());
+  summary.set("ranks", comm::size()).set("vector_loops", vector_loops);
   write_summary(summary);
 
   auto& solver = *sim.solver;
