@@ -87,13 +87,21 @@ StiffenedRiemann::StiffenedRiemann(RiemannSide left, RiemannSide right, double x
 
   // Newton-Raphson kept inside the bracket [lo, hi] (bisection when a step
   // leaves it). Converged when a step is below 4 ulp of the distance from the
-  // vacuum pressure, the natural scale of P = p + p_inf.
+  // vacuum pressure, the natural scale of P = p + p_inf. A converged Newton
+  // step is taken before the bracket test: p itself has just become a bracket
+  // end, so a step that rounds to p (or an ulp past it) would otherwise count
+  // as leaving the bracket and restart a bisection from the whole interval
+  // (seen on Sod in a build with fused multiply-adds: 39 iterations, not 6).
   constexpr double eps = std::numeric_limits<double>::epsilon();
   for (iterations_ = 1; iterations_ <= 200; ++iterations_) {
     const Curve v = F(p);
     if (v.f == 0.0) break;
     if (v.f < 0.0) lo = p; else hi = p;
     double pn = p - v.f / v.df;
+    if (std::abs(pn - p) <= 4.0 * eps * (p - p_vac)) {
+      p = std::clamp(pn, lo, hi);
+      break;
+    }
     if (!(pn > lo && pn < hi)) pn = 0.5 * (lo + hi);
     const double step = std::abs(pn - p);
     p = pn;
