@@ -97,20 +97,27 @@ ExactRiemann::ExactRiemann(RiemannSide left, RiemannSide right, double x0)
   double p = (p_pv > lo && p_pv < hi) ? p_pv : 0.5 * (lo + hi);
 
   // Safeguarded Newton-Raphson (Toro 4.3.2): bisection whenever Newton leaves the bracket.
+  // Converged relative to the distance from vacuum, which is the demanding scale
+  // near cavitation, and relative to |p| otherwise; a converged Newton step is
+  // taken before the bracket test (p has just become a bracket end: a step that
+  // rounds to it would otherwise restart a bisection over the whole bracket).
+  constexpr double eps = std::numeric_limits<double>::epsilon();
+  auto converged = [&](double change, double at) {
+    return change <= 1e-15 * (at - p_min) || change <= 4.0 * eps * std::abs(at);
+  };
   for (int it = 0; it < 300; ++it) {
     const PressureFunction v = F(p);
     if (v.f == 0.0) break;
     if (v.f < 0.0) lo = p; else hi = p;
     double p_new = p - v.f / v.df;
+    if (converged(std::abs(p_new - p), p)) {
+      p = std::clamp(p_new, lo, hi);
+      break;
+    }
     if (!(p_new > lo && p_new < hi)) p_new = 0.5 * (lo + hi);
     const double change = std::abs(p_new - p);
     p = p_new;
-    // converged relative to the distance from vacuum, which is the demanding scale
-    // near cavitation; and relative to |p| otherwise
-    constexpr double eps = std::numeric_limits<double>::epsilon();
-    if (change <= 1e-15 * (p - p_min) || change <= 4.0 * eps * std::abs(p) ||
-        hi - lo <= 4.0 * eps * std::max(std::abs(lo), std::abs(hi)))
-      break;
+    if (converged(change, p) || hi - lo <= 4.0 * eps * std::max(std::abs(lo), std::abs(hi))) break;
   }
   p_star_ = p;
   const PressureFunction fl = pressure_function(p, l_, cl_);
