@@ -27,6 +27,32 @@ namespace blastsph {
 /// Slots past the returned end that scan_row_avx512 may write (and the caller must have).
 constexpr std::size_t kRowScanSlack = 8;
 
+/// Keeps v as a rounded double: the compiler cannot fuse the product that
+/// made it into a following add (an empty asm that may change v). The pair
+/// criterion's r^2 is summed with it, so that the scalar forms, the vector
+/// form and every build (with or without fused multiply-adds) agree on a
+/// pair exactly at the cut-off.
+inline void keep_rounded(double& v) {
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+  __asm__("" : "+x"(v));
+#elif defined(__GNUC__) && defined(__aarch64__)
+  __asm__("" : "+w"(v));
+#endif
+}
+
+/// |a - b|^2 of the pair criterion: d0 d0 + d1 d1 + ..., each product rounded.
+template <int D>
+inline double pair_distance2(const Vec<D>& a, const Vec<D>& b) {
+  double r2 = 0.0;
+  for (int k = 0; k < D; ++k) {
+    const double d = a[k] - b[k];
+    double dd = d * d;
+    keep_rounded(dd);
+    r2 += dd;
+  }
+  return r2;
+}
+
 /// xc[k] = coordinate k of the level's particles in cell order, hs their h,
 /// ids their particle indices; half_kappa = kappa / 2. Returns the new end.
 template <int D>
@@ -37,7 +63,9 @@ inline std::size_t scan_row(const Vec<D>& xi, double hi, double half_kappa, uint
     double r2 = 0.0;
     for (int k = 0; k < D; ++k) {
       const double d = xi[k] - xc[k][a];
-      r2 += d * d;
+      double dd = d * d;
+      keep_rounded(dd);
+      r2 += dd;
     }
     const double rc = half_kappa * (hi + hs[a]);
     const uint32_t pa = ids[a];
@@ -58,8 +86,8 @@ BLASTSPH_AVX512 inline std::size_t scan_row_avx512(const Vec<D>& xi, double hi, 
     const uint32_t rem = e - a;
     const __mmask8 lm = rem >= 8 ? static_cast<__mmask8>(0xFF) : static_cast<__mmask8>((1u << rem) - 1u);
     // r2 = d0 d0 + d1 d1 + ... in the order of the scalar loop and, like
-    // a portable build of it, without fused multiply-adds: the same
-    // neighbours to the last bit, also for a pair exactly at the cut-off
+    // it (keep_rounded), without fused multiply-adds: the same neighbours to
+    // the last bit, also for a pair exactly at the cut-off
     // (the explicitly rounded forms, which the compiler does not contract)
     constexpr int rn = _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC;
     __m512d d = _mm512_sub_pd(_mm512_set1_pd(xi[0]), _mm512_maskz_loadu_pd(lm, xc[0] + a));

@@ -293,7 +293,7 @@ std::vector<std::vector<uint32_t>> brute_force_neighbours(const std::vector<Vec<
     for (std::size_t j = 0; j < n; ++j) {
       if (i == j) continue;
       const double rc = kappa * 0.5 * (h[i] + h[j]);
-      if (norm2(x[i] - x[j]) < rc * rc) out[i].push_back(static_cast<uint32_t>(j));
+      if (pair_distance2<D>(x[i], x[j]) < rc * rc) out[i].push_back(static_cast<uint32_t>(j));
     }
   return out;
 }

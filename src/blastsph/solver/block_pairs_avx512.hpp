@@ -12,8 +12,11 @@
 ///    load each and a transpose, the others gathered), the pair terms
 ///    computed in lanes (kernel branches and the viscosity's v.x < 0 as
 ///    masks), i's sums kept in vector accumulators;
-/// 3. the j halves of in-block pairs added to the block's sums lane by lane
-///    (scalar stores: no conflict handling needed, and faster than scatters).
+/// 3. the j halves of in-block pairs added to the block's sums
+///    (block_sums.hpp) lane by lane: the eight lanes' terms transposed into
+///    one record vector each, then one load, masked add / max and store per
+///    in-block j (no conflict handling needed: the eight j are distinct;
+///    faster than scatters).
 /// The sums over i's neighbours come in another order than in the scalar
 /// loop (eight partial sums), so results agree to rounding, not bit for bit.
 /// Contact pairs (two materials, interface = "contact") are handed back
@@ -25,6 +28,7 @@
 
 #include "blastsph/core/kernel_avx512.hpp"
 #include "blastsph/core/particles.hpp"
+#include "blastsph/solver/block_sums.hpp"
 
 namespace blastsph {
 
@@ -65,12 +69,32 @@ BLASTSPH_AVX512 inline void load4_transposed(const double* base, std::size_t str
   out[3] = _mm512_shuffle_f64x2(t1, u1, 0xEE);
 }
 
+/// in[r] lane c -> out[c] lane r for 8 x 8 doubles (three rounds of
+/// shuffles: pairs of rows, quads, halves).
+BLASTSPH_AVX512 inline void transpose8(const __m512d in[8], __m512d out[8]) {
+  __m512d a[8], b[8];
+  for (int r = 0; r < 8; r += 2) {
+    a[r] = _mm512_unpacklo_pd(in[r], in[r + 1]);      // r0 r1 of lanes 0, 2, 4, 6
+    a[r + 1] = _mm512_unpackhi_pd(in[r], in[r + 1]);  // lanes 1, 3, 5, 7
+  }
+  const __m512i lo = _mm512_setr_epi64(0, 1, 8, 9, 4, 5, 12, 13), hi = _mm512_setr_epi64(2, 3, 10, 11, 6, 7, 14, 15);
+  for (int q = 0; q < 8; q += 4) {
+    b[q] = _mm512_permutex2var_pd(a[q], lo, a[q + 2]);          // lanes 0, 4
+    b[q + 1] = _mm512_permutex2var_pd(a[q + 1], lo, a[q + 3]);  // lanes 1, 5
+    b[q + 2] = _mm512_permutex2var_pd(a[q], hi, a[q + 2]);      // lanes 2, 6
+    b[q + 3] = _mm512_permutex2var_pd(a[q + 1], hi, a[q + 3]);  // lanes 3, 7
+  }
+  for (int c = 0; c < 4; ++c) {
+    out[c] = _mm512_shuffle_f64x2(b[c], b[c + 4], 0x44);
+    out[c + 4] = _mm512_shuffle_f64x2(b[c], b[c + 4], 0xEE);
+  }
+}
+
 template <int D, class K>
 BLASTSPH_AVX512 PairSumsI block_pairs_avx512(const Particles<D>& P, const double* pr, const double* mr, std::size_t i,
                              std::size_t i0, std::size_t i1, const uint32_t* nb, std::size_t m, double alpha,
                              double beta, bool own_pressure, bool contact, std::vector<uint32_t>& ev,
-                             std::vector<uint32_t>& evc, Vec<D>* acc, double* de, double* cont, double* mu,
-                             std::size_t& evaluations) {
+                             std::vector<uint32_t>& evc, double* sums, std::size_t& evaluations) {
   // 1. drop j in [i0, i) ((j - i0) < (i - i0), unsigned); with the contact
   // interface the pairs of two materials go to evc instead
   if (ev.size() < m + 16) ev.resize(m + 64);
@@ -113,7 +137,6 @@ BLASTSPH_AVX512 PairSumsI block_pairs_avx512(const Particles<D>& P, const double
   const __m256i vblock = _mm256_set1_epi32(static_cast<int>(i1 - i0));
   __m512d sa[D], sde = zero, scont = zero, smu = zero;
   for (int k = 0; k < D; ++k) sa[k] = zero;
-  alignas(64) double tj[D + 3][8];
   alignas(32) uint32_t lj[8];
   for (std::size_t a = 0; a < ne; a += 8) {
     const std::size_t rem = ne - a;
@@ -177,19 +200,30 @@ BLASTSPH_AVX512 PairSumsI block_pairs_avx512(const Particles<D>& P, const double
     const __mmask8 inb = _mm256_mask_cmplt_epu32_mask(ok, jl, vblock);
     if (!inb) continue;
     const __m512d mif = _mm512_mul_pd(vmi, f);
-    for (int k = 0; k < D; ++k) _mm512_store_pd(tj[k], _mm512_mul_pd(mif, gradw[k]));
     const __m512d epj = own_pressure ? _mm512_add_pd(prj, prj) : _mm512_add_pd(prj, vpri);
-    _mm512_store_pd(tj[D], _mm512_mul_pd(_mm512_mul_pd(_mm512_mul_pd(half, vmi), _mm512_add_pd(epj, pi)), vg));
-    _mm512_store_pd(tj[D + 1], _mm512_mul_pd(vmri, vg));
-    _mm512_store_pd(tj[D + 2], mu_pos);
+    // the j halves as rows of one block-sum record each (block_sums.hpp):
+    // acceleration components, de, cont, mu; transposed so that lane l's
+    // record is one vector, then added to j's record with one load, a masked
+    // add (max for mu) and one store
+    __m512d t[kSumStride];
+    for (int k = 0; k < 3; ++k) t[k] = k < D ? _mm512_mul_pd(mif, gradw[k < D ? k : 0]) : zero;
+    t[kSumDe] = _mm512_mul_pd(_mm512_mul_pd(_mm512_mul_pd(half, vmi), _mm512_add_pd(epj, pi)), vg);
+    t[kSumCont] = _mm512_mul_pd(vmri, vg);
+    t[kSumMu] = mu_pos;
+    t[6] = zero;
+    t[7] = zero;
+    __m512d rec[8];
+    transpose8(t, rec);
     _mm256_store_si256(reinterpret_cast<__m256i*>(lj), jl);
+    constexpr __mmask8 add_lanes = static_cast<__mmask8>((1u << kSumMu) - 1u);
+    constexpr __mmask8 max_lane = static_cast<__mmask8>(1u << kSumMu);
     for (unsigned bits = inb; bits; bits &= bits - 1) {
       const int l = __builtin_ctz(bits);
-      const uint32_t q = lj[l];
-      for (int k = 0; k < D; ++k) acc[q][k] += tj[k][l];
-      de[q] += tj[D][l];
-      cont[q] += tj[D + 1][l];
-      mu[q] = mu[q] > tj[D + 2][l] ? mu[q] : tj[D + 2][l];
+      double* const sj = sums + kSumStride * lj[l];
+      __m512d r = _mm512_loadu_pd(sj);
+      r = _mm512_mask_add_pd(r, add_lanes, r, rec[l]);
+      r = _mm512_mask_max_pd(r, max_lane, r, rec[l]);
+      _mm512_storeu_pd(sj, r);
     }
   }
   PairSumsI s{};

@@ -28,6 +28,7 @@
 #include "blastsph/physics/momentum.hpp"
 #include "blastsph/physics/smoothing_length.hpp"
 #include "blastsph/solver/block_pairs_avx512.hpp"
+#include "blastsph/solver/block_sums.hpp"
 #include "blastsph/solver/config.hpp"
 
 namespace blastsph {
@@ -84,14 +85,12 @@ std::size_t stage_rates_blocks(Particles<G::dim>& P, const NeighbourSearch<G::di
 #pragma omp parallel for schedule(dynamic, 1) reduction(+ : evaluations) if (n > kOmpMinParticles)
   for (std::ptrdiff_t b = 0; b < nblocks; ++b) {
     const std::size_t i0 = static_cast<std::size_t>(b) * block, i1 = std::min(n, i0 + block);
-    // the block's sums, per thread (kept between calls)
-    static thread_local std::vector<Vec<D>> acc;
-    static thread_local std::vector<double> de, cont, mu;
+    // the block's sums, per thread (kept between calls): one record of
+    // kSumStride doubles per particle (block_sums.hpp)
+    static thread_local std::vector<double> sums_store;
     static thread_local std::vector<uint32_t> nb, ev, evc;
-    acc.assign(i1 - i0, Vec<D>{});
-    de.assign(i1 - i0, 0.0);
-    cont.assign(i1 - i0, 0.0);
-    mu.assign(i1 - i0, 0.0);
+    sums_store.assign(kSumStride * (i1 - i0), 0.0);
+    double* const sums = sums_store.data();
     for (std::size_t i = i0; i < i1; ++i) {
       if (!P.active[i]) continue;
       const std::size_t li = i - i0;
@@ -110,8 +109,8 @@ std::size_t stage_rates_blocks(Particles<G::dim>& P, const NeighbourSearch<G::di
       if constexpr (kernel::KernelAvx512<K>::available) {
         if (simd) {
           const PairSumsI s = block_pairs_avx512<D, K>(P, pr, mr, i, i0, i1, first, static_cast<std::size_t>(last - first),
-                                                       alpha, beta, own_pressure, contact, ev, evc, acc.data(),
-                                                       de.data(), cont.data(), mu.data(), evaluations);
+                                                       alpha, beta, own_pressure, contact, ev, evc, sums,
+                                                       evaluations);
           for (int k = 0; k < D; ++k) a[k] = s.a[k];
           dei = s.de;
           conti = s.cont;
@@ -153,26 +152,28 @@ std::size_t stage_rates_blocks(Particles<G::dim>& P, const NeighbourSearch<G::di
         dei += physics::energy_pair(P.m[j], physics::energy_pressure_factor(own_pressure, pri, prj) + visc.pi, vg);
         conti += mr[j] * vg;
         if (in_block) {  // j > i: its half of the pair
-          const std::size_t lj = j - i0;
-          acc[lj] += (mi * f) * gradw;
-          de[lj] += physics::energy_pair(mi, physics::energy_pressure_factor(own_pressure, prj, pri) + visc.pi, vg);
-          cont[lj] += mri * vg;
-          mu[lj] = std::max(mu[lj], visc.mu);
+          double* const sj = sums + kSumStride * (j - i0);
+          const Vec<D> aj = (mi * f) * gradw;
+          for (int k = 0; k < D; ++k) sj[k] += aj[k];
+          sj[kSumDe] += physics::energy_pair(mi, physics::energy_pressure_factor(own_pressure, prj, pri) + visc.pi, vg);
+          sj[kSumCont] += mri * vg;
+          sj[kSumMu] = std::max(sj[kSumMu], visc.mu);
         }
       }
-      acc[li] += a;
-      de[li] += dei;
-      cont[li] += conti;
-      mu[li] = std::max(mu[li], mui);
+      double* const si = sums + kSumStride * li;
+      for (int k = 0; k < D; ++k) si[k] += a[k];
+      si[kSumDe] += dei;
+      si[kSumCont] += conti;
+      si[kSumMu] = std::max(si[kSumMu], mui);
     }
     for (std::size_t i = i0; i < i1; ++i) {
       if (!P.active[i]) continue;
-      const std::size_t li = i - i0;
-      P.dv[i] = acc[li];
-      P.de[i] = de[li];
-      P.drho[i] = continuity ? P.rho[i] * cont[li] : 0.0;
-      P.dh[i] = benz ? physics::benz_h_rate(P.h[i], -cont[li], G::h_dim) : 0.0;
-      P.mu_max[i] = mu[li];
+      const double* const si = sums + kSumStride * (i - i0);
+      for (int k = 0; k < D; ++k) P.dv[i][k] = si[k];
+      P.de[i] = si[kSumDe];
+      P.drho[i] = continuity ? P.rho[i] * si[kSumCont] : 0.0;
+      P.dh[i] = benz ? physics::benz_h_rate(P.h[i], -si[kSumCont], G::h_dim) : 0.0;
+      P.mu_max[i] = si[kSumMu];
     }
   }
   return evaluations;
