@@ -2,6 +2,8 @@
 /// \file diagnostics.hpp
 /// Conservation diagnostics (docs/theory/sph.md 12) and the failure record of
 /// the guards.
+#include <algorithm>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -33,20 +35,41 @@ struct Conservation {
 /// energy goes to the `failed` term.
 template <int D>
 Conservation<D> measure(const Particles<D>& P, const std::vector<double>* failed = nullptr) {
-  Conservation<D> s;
-  for (std::size_t i = 0; i < P.size(); ++i) {
-    if (!P.active[i]) continue;
-    s.mass += P.m[i];
-    s.momentum += P.m[i] * P.v[i];
-    const double ek = 0.5 * P.m[i] * norm2(P.v[i]), ei = P.m[i] * P.e[i];
-    if (failed && (*failed)[i] != 0.0) {
-      s.failed += ek + ei;
-      s.failed_mass += P.m[i];
-      ++s.failed_count;
-      continue;
+  // partial sums over fixed chunks of particles (on the threads), then added
+  // in chunk order: the same sums on any number of threads (energy.csv does
+  // not depend on it)
+  constexpr std::size_t chunk = 4096;
+  const std::size_t n = P.size(), nc = (n + chunk - 1) / chunk;
+  std::vector<Conservation<D>> part(nc);
+  const auto ncs = static_cast<std::ptrdiff_t>(nc);
+#pragma omp parallel for schedule(static) if (n > 2 * chunk)
+  for (std::ptrdiff_t c = 0; c < ncs; ++c) {
+    Conservation<D>& s = part[static_cast<std::size_t>(c)];
+    const std::size_t i1 = std::min(n, (static_cast<std::size_t>(c) + 1) * chunk);
+    for (std::size_t i = static_cast<std::size_t>(c) * chunk; i < i1; ++i) {
+      if (!P.active[i]) continue;
+      s.mass += P.m[i];
+      s.momentum += P.m[i] * P.v[i];
+      const double ek = 0.5 * P.m[i] * norm2(P.v[i]), ei = P.m[i] * P.e[i];
+      if (failed && (*failed)[i] != 0.0) {
+        s.failed += ek + ei;
+        s.failed_mass += P.m[i];
+        ++s.failed_count;
+        continue;
+      }
+      s.kinetic += ek;
+      s.internal += ei;
     }
-    s.kinetic += ek;
-    s.internal += ei;
+  }
+  Conservation<D> s;
+  for (const Conservation<D>& p : part) {
+    s.mass += p.mass;
+    s.momentum += p.momentum;
+    s.kinetic += p.kinetic;
+    s.internal += p.internal;
+    s.failed += p.failed;
+    s.failed_mass += p.failed_mass;
+    s.failed_count += p.failed_count;
   }
   return s;
 }

@@ -402,10 +402,14 @@ bool Solver<G, K>::check_state(double dt_used) {
     for (int k = 0; k < D; ++k) ok = ok && std::isfinite(P_.x[i][k]) && std::isfinite(P_.v[i][k]);
     return ok;
   };
+  // on the threads: a count and the lowest index, the same on any thread count
+  const auto n = static_cast<std::ptrdiff_t>(P_.size());
   std::size_t first = P_.size(), bad = 0;
-  for (std::size_t i = 0; i < P_.size(); ++i) {
-    if (!P_.active[i] || good(i)) continue;
-    if (bad++ == 0) first = i;
+#pragma omp parallel for reduction(+ : bad) reduction(min : first) schedule(static) if (n > kOmpMinParticles)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    if (!P_.active[i] || good(static_cast<std::size_t>(i))) continue;
+    ++bad;
+    first = std::min(first, static_cast<std::size_t>(i));
   }
   if (comm::sum(static_cast<std::int64_t>(bad)) == 0) return true;
   if (bad == 0) {  // another rank has it
