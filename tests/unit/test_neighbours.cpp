@@ -7,6 +7,7 @@
 #include <random>
 
 #include "blastsph/core/neighbours.hpp"
+#include "random_cloud.hpp"
 
 using namespace blastsph;
 
@@ -14,16 +15,8 @@ namespace {
 
 template <int D>
 void compare_with_brute_force(std::size_t n, double h_lo, double h_hi, bool log_h, unsigned seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  std::vector<Vec<D>> x(n);
-  std::vector<double> h(n);
-  std::vector<int32_t> active(n, 1);
-  for (std::size_t i = 0; i < n; ++i) {
-    for (int k = 0; k < D; ++k) x[i][k] = u(rng);
-    h[i] = log_h ? h_lo * std::pow(h_hi / h_lo, u(rng)) : h_lo + (h_hi - h_lo) * u(rng);
-    if (i % 17 == 3) active[i] = 0;
-  }
+  const auto [x, h, active] = random_cloud<D>(
+      n, seed, [&](double u) { return log_h ? h_lo * std::pow(h_hi / h_lo, u) : h_lo + (h_hi - h_lo) * u; }, 17, 3);
   NeighbourSearch<D> ns;
   ns.build(x, h, active, 2.0);
   auto ref = brute_force_neighbours<D>(x, h, 2.0);

@@ -20,6 +20,7 @@
 #include "blastsph/core/simd.hpp"
 #include "blastsph/materials/material.hpp"
 #include "blastsph/solver/stage_rates.hpp"
+#include "random_cloud.hpp"
 
 using namespace blastsph;
 
@@ -48,16 +49,8 @@ std::vector<std::vector<uint32_t>> lists(const std::vector<Vec<D>>& x, const std
 
 template <int D>
 void same_lists_random(std::size_t n, unsigned seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  std::vector<Vec<D>> x(n);
-  std::vector<double> h(n);
-  std::vector<int32_t> active(n, 1);
-  for (std::size_t i = 0; i < n; ++i) {
-    for (int k = 0; k < D; ++k) x[i][k] = u(rng);
-    h[i] = 0.02 * std::pow(10.0, u(rng));  // a tenfold spread: several levels
-    if (i % 13 == 5) active[i] = 0;
-  }
+  // a tenfold spread of h: several levels
+  const auto [x, h, active] = random_cloud<D>(n, seed, [](double u) { return 0.02 * std::pow(10.0, u); }, 13, 5);
   for (bool stored : {true, false}) {
     const auto a = lists<D>(x, h, active, false, stored);
     const auto b = lists<D>(x, h, active, true, stored);

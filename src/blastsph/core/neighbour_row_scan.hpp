@@ -40,16 +40,18 @@ inline void keep_rounded(double& v) {
 #endif
 }
 
+/// r2 += d d with the product rounded: one term of the pair criterion's r^2.
+inline void add_square_rounded(double& r2, double d) {
+  double dd = d * d;
+  keep_rounded(dd);
+  r2 += dd;
+}
+
 /// |a - b|^2 of the pair criterion: d0 d0 + d1 d1 + ..., each product rounded.
 template <int D>
 inline double pair_distance2(const Vec<D>& a, const Vec<D>& b) {
   double r2 = 0.0;
-  for (int k = 0; k < D; ++k) {
-    const double d = a[k] - b[k];
-    double dd = d * d;
-    keep_rounded(dd);
-    r2 += dd;
-  }
+  for (int k = 0; k < D; ++k) add_square_rounded(r2, a[k] - b[k]);
   return r2;
 }
 
@@ -61,12 +63,7 @@ inline std::size_t scan_row(const Vec<D>& xi, double hi, double half_kappa, uint
                             uint32_t e, uint32_t* out, std::size_t kk) {
   for (uint32_t a = s; a < e; ++a) {
     double r2 = 0.0;
-    for (int k = 0; k < D; ++k) {
-      const double d = xi[k] - xc[k][a];
-      double dd = d * d;
-      keep_rounded(dd);
-      r2 += dd;
-    }
+    for (int k = 0; k < D; ++k) add_square_rounded(r2, xi[k] - xc[k][a]);
     const double rc = half_kappa * (hi + hs[a]);
     const uint32_t pa = ids[a];
     out[kk] = pa;

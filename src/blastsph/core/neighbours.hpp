@@ -88,7 +88,6 @@ class NeighbourSearch {
  private:
   /// One level of the hierarchy: a uniform grid over the particles of one
   /// range of h, the particles sorted by cell (neighbours.cpp).
- public:
   struct Level {
     double h_max = 0.0;
     double cell = 0.0;
@@ -99,8 +98,6 @@ class NeighbourSearch {
     std::vector<double> xc[D];         // coordinate k of the particles in cell order (contiguous reads)
     std::vector<double> hs;            // h in cell order
   };
-
- private:
   std::vector<Level> levels_;  // pool; the first n_levels_ are in use
   std::size_t n_levels_ = 0;
   std::vector<std::vector<uint32_t>> members_;  // scratch: particles per level

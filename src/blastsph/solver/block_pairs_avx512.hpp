@@ -33,9 +33,7 @@
 namespace blastsph {
 
 #ifdef BLASTSPH_HAVE_AVX512
-/// Particle i's own sums (returned) and the j halves added into the block's
-/// arrays acc, de, cont, mu (indexed j - i0). Returns the number of pairs
-/// evaluated. ev: scratch of the caller's thread.
+/// Particle i's own sums over its plain pairs, returned by block_pairs_avx512.
 struct PairSumsI {
   double a[3];
   double de, cont, mu;
@@ -90,6 +88,11 @@ BLASTSPH_AVX512 inline void transpose8(const __m512d in[8], __m512d out[8]) {
   }
 }
 
+/// Particle i's sums over its neighbours nb[0, m) (returned), the j halves
+/// of its in-block pairs added to the block's records `sums` (indexed
+/// j - i0, block_sums.hpp), the count of evaluated pairs added to
+/// `evaluations`; the contact pairs are left in evc. ev, evc: scratch of the
+/// caller's thread.
 template <int D, class K>
 BLASTSPH_AVX512 PairSumsI block_pairs_avx512(const Particles<D>& P, const double* pr, const double* mr, std::size_t i,
                              std::size_t i0, std::size_t i1, const uint32_t* nb, std::size_t m, double alpha,
@@ -142,7 +145,6 @@ BLASTSPH_AVX512 PairSumsI block_pairs_avx512(const Particles<D>& P, const double
     const std::size_t rem = ne - a;
     const __mmask8 lm = rem >= 8 ? static_cast<__mmask8>(0xFF) : static_cast<__mmask8>((1u << rem) - 1u);
     const __m256i j = _mm256_maskz_loadu_epi32(lm, ev.data() + a);
-    const __m256i jd = _mm256_mullo_epi32(j, _mm256_set1_epi32(D));
     __m512d xij[D], vij[D];
     if constexpr (D == 3) {  // one 3-lane load per neighbour and a transpose (cheaper than 6 gathers)
       __m512d xj[4], vj[4];
@@ -153,6 +155,7 @@ BLASTSPH_AVX512 PairSumsI block_pairs_avx512(const Particles<D>& P, const double
         vij[k] = _mm512_sub_pd(_mm512_set1_pd(vi[k]), vj[k]);
       }
     } else {
+      const __m256i jd = _mm256_mullo_epi32(j, _mm256_set1_epi32(D));
       for (int k = 0; k < D; ++k) {
         xij[k] = _mm512_sub_pd(_mm512_set1_pd(xi[k]), _mm512_mask_i32gather_pd(zero, lm, jd, xb + k, 8));
         vij[k] = _mm512_sub_pd(_mm512_set1_pd(vi[k]), _mm512_mask_i32gather_pd(zero, lm, jd, vb + k, 8));

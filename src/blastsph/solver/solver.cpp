@@ -275,22 +275,22 @@ double Solver<G, K>::energy_error() const {
 
 template <class G, class K>
 void Solver<G, K>::deactivate_outside(bool book_step_start) {
+  auto inside = [&](std::size_t i) {  // NaN: outside
+    bool in = true;
+    for (int k = 0; k < D; ++k) in = in && P_.x[i][k] >= box_lo_[k] && P_.x[i][k] <= box_hi_[k];
+    return in;
+  };
   // the threads look for a leaver first (most steps have none); the booking
   // below stays serial, so its sums come in the same order on any thread count
   const auto n = static_cast<std::ptrdiff_t>(P_.size());
   int any = 0;
 #pragma omp parallel for reduction(| : any) schedule(static) if (n > kOmpMinParticles)
-  for (std::ptrdiff_t i = 0; i < n; ++i) {
-    if (!P_.active[i]) continue;
-    for (int k = 0; k < D; ++k) any |= (P_.x[i][k] >= box_lo_[k] && P_.x[i][k] <= box_hi_[k]) ? 0 : 1;  // NaN: out
-  }
+  for (std::ptrdiff_t i = 0; i < n; ++i)
+    if (P_.active[i] && !inside(static_cast<std::size_t>(i))) any = 1;
   if (!any) return;
   for (std::size_t i = 0; i < P_.size(); ++i) {
     if (!P_.active[i]) continue;
-    bool inside = true;
-    for (int k = 0; k < D; ++k)
-      inside = inside && P_.x[i][k] >= box_lo_[k] && P_.x[i][k] <= box_hi_[k];
-    if (!inside) {
+    if (!inside(i)) {
       P_.active[i] = 0;
       // A leaver takes no part in the next rate evaluation, so its predicted
       // velocity (which includes a half kick no neighbour balances) would leak
