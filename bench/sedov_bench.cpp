@@ -101,6 +101,7 @@ struct Result {
   std::vector<double> stage_s;  // StageTimes::count entries
   double other_s = 0.0;
   double pair_evaluations = 0.0;  // of the rates stage over the timed steps (all ranks)
+  double pair_both_halves = 0.0;  // of those, the ones that added both particles' halves
   double cpu_s = 0.0;      // user + system CPU seconds of the process during the timed steps
   double sys_s = 0.0;      // of which system
   long minor_faults = 0;   // minor page faults during the timed steps
@@ -288,6 +289,7 @@ Result run_one(long requested, int threads, const Options& o) {
   }
   r.other_s = r.step_wall_s - staged;
   r.pair_evaluations = blastsph::comm::sum(after.pair_evaluations - before.pair_evaluations);
+  r.pair_both_halves = blastsph::comm::sum(after.pair_both_halves - before.pair_both_halves);
   r.sim_time = solver.time();
 
   // neighbour statistics of the lists built in the last step
@@ -339,7 +341,7 @@ std::string csv_header() {
       "min_neighbours,max_neighbours,rss_base_kib,hwm_kib,rss_end_kib,peak_bytes_per_particle,"
       "neighbour_list_bytes,hwm_reset,sim_time";
   for (const char* n : blastsph::StageTimes::names) h += std::string(",stage_") + n + "_s";
-  h += ",stage_other_s,cpu_s,sys_s,cpu_per_thread_wall,particle_steps_per_cpu_s,minor_faults,ranks,pair_evaluations,avx512,lists";
+  h += ",stage_other_s,cpu_s,sys_s,cpu_per_thread_wall,particle_steps_per_cpu_s,minor_faults,ranks,pair_evaluations,avx512,lists,pair_both_halves";
   return h;
 }
 
@@ -355,7 +357,7 @@ std::string csv_row(const Result& r) {
   for (double v : r.stage_s) s << ',' << v;
   s << ',' << r.other_s << ',' << r.cpu_s << ',' << r.sys_s << ',' << cpu_share(r) << ',' << psps_per_cpu(r)
     << ',' << r.minor_faults << ',' << blastsph::comm::size() << ',' << r.pair_evaluations << ','
-    << (blastsph::use_avx512() ? 1 : 0) << ',' << (r.lists ? 1 : 0);
+    << (blastsph::use_avx512() ? 1 : 0) << ',' << (r.lists ? 1 : 0) << ',' << r.pair_both_halves;
   return s.str();
 }
 
@@ -387,7 +389,8 @@ std::string json_of(const std::vector<Result>& rs) {
       << ", \"particle_steps_per_cpu_second\": " << psps_per_cpu(r)
       << ", \"minor_faults\": " << r.minor_faults << ", \"pair_evaluations\": " << r.pair_evaluations
       << ", \"avx512\": " << (blastsph::use_avx512() ? "true" : "false")
-      << ", \"lists\": " << (r.lists ? "true" : "false") << "}"
+      << ", \"lists\": " << (r.lists ? "true" : "false")
+      << ", \"pair_both_halves\": " << r.pair_both_halves << "}"
       << (a + 1 < rs.size() ? "," : "") << "\n";
   }
   s << "]\n";

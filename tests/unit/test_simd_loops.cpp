@@ -110,7 +110,7 @@ Rates rates(Particles<3> P, const std::vector<Material>& mats, const NumericsCon
   NeighbourSearch<3> ns;
   ns.build(P.x, P.h, P.active, 2.0, false);
   Rates r;
-  r.evaluations = stage_rates<Geom3D, K>(P, ns, mats, cfg, P.size());
+  r.evaluations = stage_rates<Geom3D, K>(P, ns, mats, cfg, P.size()).evaluations;
   r.dv = P.dv;
   r.de = P.de;
   r.drho = P.drho;

@@ -91,13 +91,13 @@ BLASTSPH_AVX512 inline void transpose8(const __m512d in[8], __m512d out[8]) {
 /// Particle i's sums over its neighbours nb[0, m) (returned), the j halves
 /// of its in-block pairs added to the block's records `sums` (indexed
 /// j - i0, block_sums.hpp), the count of evaluated pairs added to
-/// `evaluations`; the contact pairs are left in evc. ev, evc: scratch of the
+/// `evaluations` (those with both halves to `both_halves`); the contact pairs are left in evc. ev, evc: scratch of the
 /// caller's thread.
 template <int D, class K>
 BLASTSPH_AVX512 PairSumsI block_pairs_avx512(const Particles<D>& P, const double* pr, const double* mr, std::size_t i,
                              std::size_t i0, std::size_t i1, const uint32_t* nb, std::size_t m, double alpha,
                              double beta, bool own_pressure, bool contact, std::vector<uint32_t>& ev,
-                             std::vector<uint32_t>& evc, double* sums, std::size_t& evaluations) {
+                             std::vector<uint32_t>& evc, double* sums, std::size_t& evaluations, std::size_t& both_halves) {
   // 1. drop j in [i0, i) ((j - i0) < (i - i0), unsigned); with the contact
   // interface the pairs of two materials go to evc instead
   if (ev.size() < m + 16) ev.resize(m + 64);
@@ -202,6 +202,7 @@ BLASTSPH_AVX512 PairSumsI block_pairs_avx512(const Particles<D>& P, const double
     const __m256i jl = _mm256_sub_epi32(j, vi0);
     const __mmask8 inb = _mm256_mask_cmplt_epu32_mask(ok, jl, vblock);
     if (!inb) continue;
+    both_halves += static_cast<std::size_t>(__builtin_popcount(static_cast<unsigned>(inb)));
     const __m512d mif = _mm512_mul_pd(vmi, f);
     const __m512d epj = own_pressure ? _mm512_add_pd(prj, prj) : _mm512_add_pd(prj, vpri);
     // the j halves as rows of one block-sum record each (block_sums.hpp):
@@ -217,11 +218,12 @@ BLASTSPH_AVX512 PairSumsI block_pairs_avx512(const Particles<D>& P, const double
     t[7] = zero;
     __m512d rec[8];
     transpose8(t, rec);
-    _mm256_store_si256(reinterpret_cast<__m256i*>(lj), jl);
+    // lanes without an in-block j add to the spare record after the block's
+    // (a fixed trip count: no branch to mispredict)
+    _mm256_store_si256(reinterpret_cast<__m256i*>(lj), _mm256_mask_blend_epi32(inb, vblock, jl));
     constexpr __mmask8 add_lanes = static_cast<__mmask8>((1u << kSumMu) - 1u);
     constexpr __mmask8 max_lane = static_cast<__mmask8>(1u << kSumMu);
-    for (unsigned bits = inb; bits; bits &= bits - 1) {
-      const int l = __builtin_ctz(bits);
+    for (int l = 0; l < 8; ++l) {
       double* const sj = sums + kSumStride * lj[l];
       __m512d r = _mm512_loadu_pd(sj);
       r = _mm512_mask_add_pd(r, add_lanes, r, rec[l]);

@@ -198,11 +198,12 @@ void Solver<G, K>::evaluate_rates(double t) {
   extrapolate_wall(true);
   timed(4, [&] {
     if constexpr (G::axisymmetric) stage_rates_rz<K>(P_, ns_, mats_, cfg_, n_real_);
-    else if (cfg_.walls.empty()) times_.pair_evaluations += static_cast<double>(stage_rates<G, K>(P_, ns_, mats_, cfg_, n_real_));
     else {
-      wall_acc_.assign(n_real_, V{});
-      times_.pair_evaluations +=
-          static_cast<double>(stage_rates<G, K>(P_, ns_, mats_, cfg_, n_real_, &wall_acc_, wall_begin_));
+      if (!cfg_.walls.empty()) wall_acc_.assign(n_real_, V{});
+      const PairCount pc = cfg_.walls.empty() ? stage_rates<G, K>(P_, ns_, mats_, cfg_, n_real_)
+                                              : stage_rates<G, K>(P_, ns_, mats_, cfg_, n_real_, &wall_acc_, wall_begin_);
+      times_.pair_evaluations += static_cast<double>(pc.evaluations);
+      times_.pair_both_halves += static_cast<double>(pc.both_halves);
     }
     if (solid_) stage_solid_rates<G, K>(P_, ns_, mats_, n_real_, ghost_src_, ghost_flip_, solid_scratch_);
   });

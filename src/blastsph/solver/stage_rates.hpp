@@ -29,9 +29,9 @@ namespace blastsph {
 
 /// `wall_acc` (may be null): per real particle, the part of its acceleration
 /// due to the ghosts P[wall_begin, ...) of a rigid wall (docs/theory/sensor.md 2).
-/// Returns the number of pair evaluations (StageTimes::pair_evaluations).
+/// Returns the pair evaluations (StageTimes::pair_evaluations).
 template <class G, class K>
-std::size_t stage_rates(Particles<G::dim>& P, const NeighbourSearch<G::dim>& ns,
+PairCount stage_rates(Particles<G::dim>& P, const NeighbourSearch<G::dim>& ns,
                  const std::vector<Material>& mats, const NumericsConfig& cfg, std::size_t n_real,
                  std::vector<Vec<G::dim>>* wall_acc = nullptr,
                  std::size_t wall_begin = std::numeric_limits<std::size_t>::max()) {
@@ -128,7 +128,7 @@ std::size_t stage_rates(Particles<G::dim>& P, const NeighbourSearch<G::dim>& ns,
     P.dh[i] = cfg.h_model == physics::HModel::benz ? physics::benz_h_rate(hi, -cont, G::h_dim) : 0.0;
     P.mu_max[i] = mu_max;
   }
-  return evaluations;
+  return {evaluations, 0};
 }
 
 }  // namespace blastsph

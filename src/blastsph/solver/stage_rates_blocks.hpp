@@ -63,12 +63,27 @@ ContactTerms contact_terms(const Particles<D>& P, std::size_t i, uint32_t j, con
   return {physics::contact_pair_factor(cs.p, rhoi, rhoj), dot(P.v[i], gradw) - cs.u * dwdr};
 }
 
+/// Pair evaluations of a rates stage (StageTimes): all of them, and those
+/// that added both particles' halves.
+struct PairCount {
+  std::size_t evaluations = 0, both_halves = 0;
+};
+
+/// Asks for the cache lines of a stored neighbour list ahead of its use:
+/// the lists are read once per step from memory, and the next particle's
+/// list is fetched while this particle's pairs are summed
+/// (docs/performance.md, "Where the time goes").
+inline void prefetch_list(const uint32_t* first, const uint32_t* last) {
+  for (const char* p = reinterpret_cast<const char*>(first); p < reinterpret_cast<const char*>(last); p += 64)
+    __builtin_prefetch(p, 0, 0);
+}
+
 /// Rates of the real particles P[0, n_real) with one alpha and beta for all
 /// materials and no wall; pr = p/rho^2 and mr = m/rho per particle (ghosts
 /// included); n_materials = the run's number of materials. Returns the
-/// number of pair evaluations.
+/// pair evaluations.
 template <class G, class K>
-std::size_t stage_rates_blocks(Particles<G::dim>& P, const NeighbourSearch<G::dim>& ns, const NumericsConfig& cfg,
+PairCount stage_rates_blocks(Particles<G::dim>& P, const NeighbourSearch<G::dim>& ns, const NumericsConfig& cfg,
                         std::size_t n_real, const double* pr, const double* mr, double alpha, double beta,
                         std::size_t n_materials) {
   constexpr int D = G::dim;
@@ -81,15 +96,15 @@ std::size_t stage_rates_blocks(Particles<G::dim>& P, const NeighbourSearch<G::di
   const std::size_t block = pair_block_size(n);
   [[maybe_unused]] const bool simd = kernel::KernelAvx512<K>::available && use_avx512();
   const auto nblocks = static_cast<std::ptrdiff_t>((n + block - 1) / block);
-  std::size_t evaluations = 0;
-#pragma omp parallel for schedule(dynamic, 1) reduction(+ : evaluations) if (n > kOmpMinParticles)
+  std::size_t evaluations = 0, both_halves = 0;
+#pragma omp parallel for schedule(dynamic, 1) reduction(+ : evaluations, both_halves) if (n > kOmpMinParticles)
   for (std::ptrdiff_t b = 0; b < nblocks; ++b) {
     const std::size_t i0 = static_cast<std::size_t>(b) * block, i1 = std::min(n, i0 + block);
     // the block's sums, per thread (kept between calls): one record of
     // kSumStride doubles per particle (block_sums.hpp)
     static thread_local std::vector<double> sums_store;
     static thread_local std::vector<uint32_t> nb, ev, evc;
-    sums_store.assign(kSumStride * (i1 - i0), 0.0);
+    sums_store.assign(kSumStride * (i1 - i0 + 1), 0.0);  // + a spare record (block_pairs_avx512.hpp)
     double* const sums = sums_store.data();
     for (std::size_t i = i0; i < i1; ++i) {
       if (!P.active[i]) continue;
@@ -101,6 +116,7 @@ std::size_t stage_rates_blocks(Particles<G::dim>& P, const NeighbourSearch<G::di
       Vec<D> a{};
       double dei = 0.0, conti = 0.0, mui = 0.0;
       const auto nbr = ns.neighbours(i, nb);
+      if (ns.stored() && i + 1 < i1) prefetch_list(ns.begin(i + 1), ns.end(i + 1));
       const uint32_t* first = nbr.begin();
       const uint32_t* last = nbr.end();
 #ifdef BLASTSPH_HAVE_AVX512
@@ -110,7 +126,7 @@ std::size_t stage_rates_blocks(Particles<G::dim>& P, const NeighbourSearch<G::di
         if (simd) {
           const PairSumsI s = block_pairs_avx512<D, K>(P, pr, mr, i, i0, i1, first, static_cast<std::size_t>(last - first),
                                                        alpha, beta, own_pressure, contact, ev, evc, sums,
-                                                       evaluations);
+                                                       evaluations, both_halves);
           for (int k = 0; k < D; ++k) a[k] = s.a[k];
           dei = s.de;
           conti = s.cont;
@@ -152,6 +168,7 @@ std::size_t stage_rates_blocks(Particles<G::dim>& P, const NeighbourSearch<G::di
         dei += physics::energy_pair(P.m[j], physics::energy_pressure_factor(own_pressure, pri, prj) + visc.pi, vg);
         conti += mr[j] * vg;
         if (in_block) {  // j > i: its half of the pair
+          ++both_halves;
           double* const sj = sums + kSumStride * (j - i0);
           const Vec<D> aj = (mi * f) * gradw;
           for (int k = 0; k < D; ++k) sj[k] += aj[k];
@@ -176,7 +193,7 @@ std::size_t stage_rates_blocks(Particles<G::dim>& P, const NeighbourSearch<G::di
       P.mu_max[i] = si[kSumMu];
     }
   }
-  return evaluations;
+  return {evaluations, both_halves};
 }
 
 }  // namespace blastsph

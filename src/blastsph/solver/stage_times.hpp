@@ -14,6 +14,10 @@ struct StageTimes {
   /// for both particles counts once; docs/performance.md): the work the
   /// roofline divides by.
   double pair_evaluations = 0.0;
+  /// Of those, the evaluations that also added the pair's other half (an
+  /// in-block pair of the block-symmetric loop): their flops include the
+  /// second particle's sums (docs/performance.md, "Flops per pair").
+  double pair_both_halves = 0.0;
 };
 
 }  // namespace blastsph
