@@ -16,7 +16,6 @@
 /// evaluated from each side (their forms are not written for the pair).
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <vector>
 
 #include "blastsph/core/neighbours.hpp"
@@ -29,7 +28,6 @@
 #include "blastsph/physics/momentum.hpp"
 #include "blastsph/physics/smoothing_length.hpp"
 #include "blastsph/solver/block_pairs_avx512.hpp"
-#include "blastsph/solver/cluster_pairs_avx512.hpp"
 #include "blastsph/solver/block_sums.hpp"
 #include "blastsph/solver/config.hpp"
 
@@ -80,26 +78,6 @@ inline void prefetch_list(const uint32_t* first, const uint32_t* last) {
     __builtin_prefetch(p, 0, 0);
 }
 
-/// The block's sums (records of block_sums.hpp) as the particles' rates.
-template <class G>
-inline void write_block_rates(Particles<G::dim>& P, const double* sums, std::size_t i0, std::size_t i1,
-                              bool continuity, bool benz) {
-  for (std::size_t i = i0; i < i1; ++i) {
-    if (!P.active[i]) continue;
-    const double* const si = sums + kSumStride * (i - i0);
-    for (int k = 0; k < G::dim; ++k) P.dv[i][k] = si[k];
-    P.de[i] = si[kSumDe];
-    P.drho[i] = continuity ? P.rho[i] * si[kSumCont] : 0.0;
-    P.dh[i] = benz ? physics::benz_h_rate(P.h[i], -si[kSumCont], G::h_dim) : 0.0;
-    P.mu_max[i] = si[kSumMu];
-  }
-}
-
-inline bool cluster_env() {
-  static const bool on = [] { const char* e = std::getenv("BLASTSPH_CLUSTER"); return e && e[0] == '1'; }();
-  return on;
-}
-
 /// Rates of the real particles P[0, n_real) with one alpha and beta for all
 /// materials and no wall; pr = p/rho^2 and mr = m/rho per particle (ghosts
 /// included); n_materials = the run's number of materials. Returns the
@@ -128,18 +106,6 @@ PairCount stage_rates_blocks(Particles<G::dim>& P, const NeighbourSearch<G::dim>
     static thread_local std::vector<uint32_t> nb, ev, evc;
     sums_store.assign(kSumStride * (i1 - i0 + 1), 0.0);  // + a spare record (block_pairs_avx512.hpp)
     double* const sums = sums_store.data();
-#ifdef BLASTSPH_HAVE_AVX512
-    if constexpr (D == 3 && kernel::KernelAvx512<K>::available) {
-      if (simd && !contact && cluster_env()) {
-        static thread_local ClusterScratch sc;
-        for (std::size_t c0 = i0; c0 < i1; c0 += 8)
-          cluster_pairs_avx512<K>(P, ns, pr, mr, c0, std::min<std::size_t>(8, i1 - c0), i0, i1, alpha, beta,
-                                  own_pressure, sc, sums, evaluations, both_halves);
-        write_block_rates<G>(P, sums, i0, i1, continuity, benz);
-        continue;
-      }
-    }
-#endif
     for (std::size_t i = i0; i < i1; ++i) {
       if (!P.active[i]) continue;
       const std::size_t li = i - i0;
@@ -217,7 +183,15 @@ PairCount stage_rates_blocks(Particles<G::dim>& P, const NeighbourSearch<G::dim>
       si[kSumCont] += conti;
       si[kSumMu] = std::max(si[kSumMu], mui);
     }
-    write_block_rates<G>(P, sums, i0, i1, continuity, benz);
+    for (std::size_t i = i0; i < i1; ++i) {
+      if (!P.active[i]) continue;
+      const double* const si = sums + kSumStride * (i - i0);
+      for (int k = 0; k < D; ++k) P.dv[i][k] = si[k];
+      P.de[i] = si[kSumDe];
+      P.drho[i] = continuity ? P.rho[i] * si[kSumCont] : 0.0;
+      P.dh[i] = benz ? physics::benz_h_rate(P.h[i], -si[kSumCont], G::h_dim) : 0.0;
+      P.mu_max[i] = si[kSumMu];
+    }
   }
   return {evaluations, both_halves};
 }
