@@ -96,6 +96,53 @@ TEST(SimdLoops, QuerySameListsOnLatticeAtTheCutOff) {
   }
 }
 
+TEST(SimdLoops, ClusterListsHoldEachMembersList) {
+  // the cluster lists (eight consecutive particles, a bit per member) give
+  // back every member's list exactly (less the j in [block start, first
+  // member]), also for pairs at the cut-off (the
+  // lattice of the test above, with some particles inactive and a count of
+  // members that is not a multiple of 8)
+  if (!cpu_has_avx512()) GTEST_SKIP() << "no AVX-512 on this CPU";
+  SimdGuard g;
+  set_avx512(true);
+  std::vector<Vec<3>> x;
+  for (int a = 0; a < 12; ++a)
+    for (int b = 0; b < 12; ++b)
+      for (int c = 0; c < 12; ++c) x.push_back(Vec<3>{{0.1 * a, 0.1 * b, 0.1 * c}});
+  const std::vector<double> h(x.size(), 0.15);
+  std::vector<int32_t> active(x.size(), 1);
+  for (std::size_t i = 5; i < x.size(); i += 37) active[i] = 0;
+  NeighbourSearch<3> ns;
+  ns.build(x, h, active, 2.0, true);
+  const std::size_t n_members = x.size() - 3;
+  const std::size_t block = 64;  // a force loop over blocks of 64: j in [block start, 8c] is left out
+  ns.build_clusters(n_members, block);
+  ASSERT_TRUE(ns.has_clusters());
+  std::size_t pairs = 0;
+  for (std::size_t c = 0; 8 * c < n_members; ++c) {
+    std::vector<std::vector<uint32_t>> got(8);
+    const auto L = ns.cluster(c);
+    for (std::size_t a = 0; a < L.n; ++a) {
+      ASSERT_NE(L.lanes[a], 0u);
+      for (unsigned l = 0; l < 8; ++l)
+        if ((L.lanes[a] >> l) & 1u) got[l].push_back(L.j[a]);
+    }
+    for (std::size_t l = 0; l < 8; ++l) {
+      const std::size_t i = 8 * c + l;
+      std::vector<uint32_t> want;
+      const std::size_t c0 = 8 * c, i0 = c0 / block * block;
+      if (i < n_members)
+        for (const uint32_t* j = ns.begin(i); j != ns.end(i); ++j)
+          if (*j < i0 || *j > c0) want.push_back(*j);
+      std::sort(want.begin(), want.end());
+      std::sort(got[l].begin(), got[l].end());
+      ASSERT_EQ(got[l], want) << "cluster " << c << ", member " << l;
+      pairs += want.size();
+    }
+  }
+  EXPECT_GT(pairs, 25 * n_members);
+}
+
 namespace {
 
 struct Rates {
@@ -104,13 +151,25 @@ struct Rates {
   std::size_t evaluations = 0;
 };
 
+/// The three ways the 3D fluid's vector pair loop gets its neighbours
+/// (stage_rates_blocks.hpp): a query per cluster of eight (the default run),
+/// stored per-particle lists (the per-particle loop), stored cluster lists.
+enum class Lists { queried, queried_per_particle, stored, clusters };
+
 template <class K>
-Rates rates(Particles<3> P, const std::vector<Material>& mats, const NumericsConfig& cfg, bool simd) {
+Rates rates(Particles<3> P, const std::vector<Material>& mats, const NumericsConfig& cfg, bool simd,
+            Lists lists = Lists::queried) {
   set_avx512(simd);
+  set_cluster_pairs(lists != Lists::queried_per_particle);
   NeighbourSearch<3> ns;
-  ns.build(P.x, P.h, P.active, 2.0, false);
+  ns.build(P.x, P.h, P.active, 2.0, lists == Lists::stored || lists == Lists::clusters);
+  if (lists == Lists::clusters) {
+    ns.build_clusters(P.size(), pair_block_size(P.size()));
+    EXPECT_TRUE(ns.has_clusters());
+  }
   Rates r;
   r.evaluations = stage_rates<Geom3D, K>(P, ns, mats, cfg, P.size()).evaluations;
+  set_cluster_pairs(true);
   r.dv = P.dv;
   r.de = P.de;
   r.drho = P.drho;
@@ -163,22 +222,28 @@ void same_rates(InterfaceModel iface, EnergyEquation energy, bool two) {
   cfg.density = DensityModel::continuity;
   cfg.h_model = physics::HModel::benz;
   const Rates s = rates<K>(P, mats, cfg, false);
-  const Rates v = rates<K>(P, mats, cfg, true);
-  EXPECT_EQ(s.evaluations, v.evaluations);
   EXPECT_GT(s.evaluations, 20 * P.size());
-  for (int k = 0; k < 3; ++k) {
-    std::vector<double> a(P.size()), b(P.size());
-    for (std::size_t i = 0; i < P.size(); ++i) {
-      a[i] = s.dv[i][k];
-      b[i] = v.dv[i][k];
-    }
-    expect_close(a, b, "dv");
-  }
-  expect_close(s.de, v.de, "de");
-  expect_close(s.drho, v.drho, "drho");
-  expect_close(s.dh, v.dh, "dh");
-  expect_close(s.mu, v.mu, "mu_max");
   EXPECT_GT(max_abs(s.mu), 0.0);  // the viscous branch was taken
+  for (const Lists lists : {Lists::queried, Lists::queried_per_particle, Lists::stored, Lists::clusters}) {
+    SCOPED_TRACE(lists == Lists::queried                ? "query per cluster"
+                 : lists == Lists::queried_per_particle ? "query per particle"
+                 : lists == Lists::stored               ? "stored lists"
+                                                        : "stored cluster lists");
+    const Rates v = rates<K>(P, mats, cfg, true, lists);
+    EXPECT_EQ(s.evaluations, v.evaluations);
+    for (int k = 0; k < 3; ++k) {
+      std::vector<double> a(P.size()), b(P.size());
+      for (std::size_t i = 0; i < P.size(); ++i) {
+        a[i] = s.dv[i][k];
+        b[i] = v.dv[i][k];
+      }
+      expect_close(a, b, "dv");
+    }
+    expect_close(s.de, v.de, "de");
+    expect_close(s.drho, v.drho, "drho");
+    expect_close(s.dh, v.dh, "dh");
+    expect_close(s.mu, v.mu, "mu_max");
+  }
 }
 
 }  // namespace

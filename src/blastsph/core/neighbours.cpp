@@ -1,5 +1,6 @@
 #include "blastsph/core/neighbours.hpp"
 
+#include "blastsph/core/cluster_lanes_avx512.hpp"
 #include "blastsph/core/neighbour_row_scan.hpp"
 #include "blastsph/core/simd.hpp"
 
@@ -50,6 +51,7 @@ void NeighbourSearch<D>::build(const std::vector<Vec<D>>& x, const std::vector<d
   const std::size_t n = x.size();
   n_ = n;
   store_ = store_lists;
+  n_clusters_ = 0;  // cluster lists belong to one build (build_clusters)
   xq_ = &x;
   hq_ = &h;
   aq_ = &active;
@@ -176,21 +178,72 @@ void NeighbourSearch<D>::build(const std::vector<Vec<D>>& x, const std::vector<d
 
 namespace {
 
-/// The query of one particle over all levels (NeighbourSearch::query), with
-/// the scalar or the AVX-512 row scan; inlined into the two entry points
-/// below so that the vector one is compiled for AVX-512 throughout.
-template <int D, bool Simd, class Level>
+/// The row [s, e) of a level against the box [lo, hi]: the particles within
+/// rc = half_kappa (h_max + h_j) of it (a distance slightly inflated: a
+/// superset, the caller tests the pairs exactly).
+template <int D>
+std::size_t scan_row_box(const Vec<D>& lo, const Vec<D>& hi, double h_max, double half_kappa,
+                         const double* const* xc, const double* hs, const uint32_t* ids, uint32_t s, uint32_t e,
+                         uint32_t* out, std::size_t kk) {
+  constexpr double inflate = 1.0 + 1e-9;
+  for (uint32_t a = s; a < e; ++a) {
+    double d2 = 0.0;
+    for (int k = 0; k < D; ++k) {
+      const double d = std::max({0.0, lo[k] - xc[k][a], xc[k][a] - hi[k]});
+      d2 += d * d;
+    }
+    const double rc = half_kappa * (h_max + hs[a]) * inflate;
+    out[kk] = ids[a];
+    kk += static_cast<std::size_t>(d2 < rc * rc);
+  }
+  return kk;
+}
+
+#ifdef BLASTSPH_HAVE_AVX512
+template <int D>
+BLASTSPH_AVX512 std::size_t scan_row_box_avx512(const Vec<D>& lo, const Vec<D>& hi, double h_max, double half_kappa,
+                                                const double* const* xc, const double* hs, const uint32_t* ids,
+                                                uint32_t s, uint32_t e, uint32_t* out, std::size_t kk) {
+  const __m512d zero = _mm512_setzero_pd();
+  const __m512d vh = _mm512_set1_pd(h_max), vk = _mm512_set1_pd(half_kappa * (1.0 + 1e-9));
+  for (uint32_t a = s; a < e; a += 8) {
+    const uint32_t rem = e - a;
+    const __mmask8 lm = rem >= 8 ? static_cast<__mmask8>(0xFF) : static_cast<__mmask8>((1u << rem) - 1u);
+    __m512d d2 = zero;
+    for (int k = 0; k < D; ++k) {
+      const __m512d x = _mm512_maskz_loadu_pd(lm, xc[k] + a);
+      const __m512d d = _mm512_max_pd(zero, _mm512_max_pd(_mm512_sub_pd(_mm512_set1_pd(lo[k]), x),
+                                                          _mm512_sub_pd(x, _mm512_set1_pd(hi[k]))));
+      d2 = _mm512_fmadd_pd(d, d, d2);
+    }
+    const __m512d rc = _mm512_mul_pd(vk, _mm512_add_pd(vh, _mm512_maskz_loadu_pd(lm, hs + a)));
+    const __mmask8 m = _mm512_mask_cmp_pd_mask(lm, d2, _mm512_mul_pd(rc, rc), _CMP_LT_OQ);
+    const __m256i pa = _mm256_maskz_loadu_epi32(lm, ids + a);
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + kk), _mm256_maskz_compress_epi32(m, pa));
+    kk += static_cast<std::size_t>(__builtin_popcount(static_cast<unsigned>(m)));
+  }
+  return kk;
+}
+#endif
+
+/// The query over all levels, with the scalar or the AVX-512 row scan;
+/// inlined into the entry points below so that the vector one is compiled
+/// for AVX-512 throughout. Box = false: the neighbours of one particle at
+/// xi = bhi (NeighbourSearch::query); true: the candidates for the box
+/// [xi, bhi] with h = h_max (NeighbourSearch::query_box, radius inflated by
+/// 1e-9: a superset).
+template <int D, bool Simd, bool Box, class Level>
 [[gnu::always_inline]] inline std::size_t query_levels(const Level* levels, std::size_t n_levels, const Vec<D>& xi,
-                                                       double hi, double kappa, uint32_t self,
+                                                       const Vec<D>& bhi, double hi, double kappa, uint32_t self,
                                                        std::vector<uint32_t>& out, std::size_t used) {
   for (std::size_t l = 0; l < n_levels; ++l) {
     const Level& L = levels[l];
-    const double R = kappa * 0.5 * (hi + L.h_max);
+    const double R = kappa * 0.5 * (hi + L.h_max) * (Box ? 1.0 + 1e-9 : 1.0);
     int lo[D], up[D];
     bool empty = false;
     for (int k = 0; k < D; ++k) {
       const double a = (xi[k] - R - L.origin[k]) / L.cell;
-      const double c = (xi[k] + R - L.origin[k]) / L.cell;
+      const double c = (bhi[k] + R - L.origin[k]) / L.cell;
       lo[k] = static_cast<int>(std::floor(std::max(a, -1.0)));
       up[k] = static_cast<int>(std::floor(std::min(c, static_cast<double>(L.dims[k]))));
       lo[k] = std::max(lo[k], 0);
@@ -214,12 +267,21 @@ template <int D, bool Simd, class Level>
       // the vector form's slack
       const std::size_t need = used + (e - s) + kRowScanSlack;
       if (need > out.size()) out.resize(std::max(out.size() + out.size() / 4, need + 2048));
+      if constexpr (Box) {
 #ifdef BLASTSPH_HAVE_AVX512
-      if constexpr (Simd)
-        used = scan_row_avx512<D>(xi, hi, 0.5 * kappa, self, xc, L.hs.data(), L.particles.data(), s, e, out.data(), used);
-      else
+        if constexpr (Simd)
+          used = scan_row_box_avx512<D>(xi, bhi, hi, 0.5 * kappa, xc, L.hs.data(), L.particles.data(), s, e, out.data(), used);
+        else
 #endif
-        used = scan_row<D>(xi, hi, 0.5 * kappa, self, xc, L.hs.data(), L.particles.data(), s, e, out.data(), used);
+          used = scan_row_box<D>(xi, bhi, hi, 0.5 * kappa, xc, L.hs.data(), L.particles.data(), s, e, out.data(), used);
+      } else {
+#ifdef BLASTSPH_HAVE_AVX512
+        if constexpr (Simd)
+          used = scan_row_avx512<D>(xi, hi, 0.5 * kappa, self, xc, L.hs.data(), L.particles.data(), s, e, out.data(), used);
+        else
+#endif
+          used = scan_row<D>(xi, hi, 0.5 * kappa, self, xc, L.hs.data(), L.particles.data(), s, e, out.data(), used);
+      }
       int k = 1;
       for (; k < D; ++k) {
         if (++idx[k] <= up[k]) break;
@@ -236,7 +298,13 @@ template <int D, class Level>
 BLASTSPH_AVX512 std::size_t query_levels_avx512(const Level* levels, std::size_t n_levels, const Vec<D>& xi, double hi,
                                                 double kappa, uint32_t self, std::vector<uint32_t>& out,
                                                 std::size_t used) {
-  return query_levels<D, true>(levels, n_levels, xi, hi, kappa, self, out, used);
+  return query_levels<D, true, false>(levels, n_levels, xi, xi, hi, kappa, self, out, used);
+}
+
+template <int D, class Level>
+BLASTSPH_AVX512 std::size_t query_box_avx512(const Level* levels, std::size_t n_levels, const Vec<D>& lo,
+                                             const Vec<D>& hi, double h_max, double kappa, std::vector<uint32_t>& out) {
+  return query_levels<D, true, true>(levels, n_levels, lo, hi, h_max, kappa, 0u, out, 0);
 }
 #endif
 
@@ -250,7 +318,94 @@ std::size_t NeighbourSearch<D>::query(std::size_t i, std::vector<uint32_t>& out,
 #ifdef BLASTSPH_HAVE_AVX512
   if (simd_) return query_levels_avx512<D>(levels_.data(), n_levels_, xi, hi, kappa_, self, out, used);
 #endif
-  return query_levels<D, false>(levels_.data(), n_levels_, xi, hi, kappa_, self, out, used);
+  return query_levels<D, false, false>(levels_.data(), n_levels_, xi, xi, hi, kappa_, self, out, used);
+}
+
+
+template <int D>
+std::size_t NeighbourSearch<D>::query_box(const Vec<D>& lo, const Vec<D>& hi, double h_max,
+                                          std::vector<uint32_t>& out) const {
+#ifdef BLASTSPH_HAVE_AVX512
+  if (simd_) return query_box_avx512<D>(levels_.data(), n_levels_, lo, hi, h_max, kappa_, out);
+#endif
+  return query_levels<D, false, true>(levels_.data(), n_levels_, lo, hi, h_max, kappa_, 0u, out, 0);
+}
+
+namespace {
+
+#ifdef BLASTSPH_HAVE_AVX512
+/// The cluster lists of clusters [c_begin, c_end) (NeighbourSearch::
+/// build_clusters) into js / lanes (their used length returned), ends[c -
+/// c_begin] = each cluster's end.
+template <class NS>
+BLASTSPH_AVX512 std::size_t cluster_chunk_avx512(const NS& ns, const Vec<3>* x, const double* h,
+                                                 const int32_t* active, double half_kappa, std::size_t c_begin,
+                                                 std::size_t c_end, std::size_t n_members, std::size_t block,
+                                                 std::vector<uint32_t>& js,
+                                                 std::vector<uint8_t>& lanes, uint32_t* ends,
+                                                 std::vector<uint32_t>& scratch) {
+  std::size_t used = 0;
+  for (std::size_t c = c_begin; c < c_end; ++c) {
+    const std::size_t c0 = 8 * c, nm = std::min<std::size_t>(8, n_members - c0);
+    Vec<3> lo{}, hi{};
+    double h_max = 0.0;
+    if (cluster_box(x, h, active, c0, nm, lo, hi, h_max)) {
+      const ClusterLanes C = cluster_lanes(x, h, active, c0, nm);
+      const std::size_t n = ns.query_box(lo, hi, h_max, scratch);
+      if (js.size() < used + n) {
+        js.resize(2 * (used + n) + 1024);
+        lanes.resize(js.size());
+      }
+      // without j in [i0, c0] (evaluated from j's side, or the first member);
+      // sorting them by j gained 2 % in the force loop for three times the
+      // build (not done)
+      const std::size_t i0 = c0 / block * block;
+      for (std::size_t a = 0; a < n; ++a) {
+        const uint32_t j = scratch[a];
+        __mmask8 lm = cluster_lanes_of(C, half_kappa, reinterpret_cast<const double*>(x + j), h[j]);
+        if (j - c0 < 8) lm = static_cast<__mmask8>(lm & ~(1u << (j - c0)));  // a member is not its own neighbour
+        if (j - i0 <= c0 - i0) lm = 0;
+        js[used] = j;
+        lanes[used] = static_cast<uint8_t>(lm);
+        used += lm ? 1u : 0u;
+      }
+    }
+    ends[c - c_begin] = static_cast<uint32_t>(used);
+  }
+  return used;
+}
+#endif
+
+}  // namespace
+
+template <int D>
+void NeighbourSearch<D>::build_clusters(std::size_t n_members, std::size_t block) {
+  n_clusters_ = 0;
+  cl_block_ = block;
+#ifdef BLASTSPH_HAVE_AVX512
+  if constexpr (D == 3) {
+    if (!simd_ || n_members == 0 || block == 0 || block % 8 != 0) return;
+    const std::size_t nc = (n_members + 7) / 8;
+    const std::size_t nchunks = (nc + kClusterChunk - 1) / kClusterChunk;
+    if (cl_j_.size() < nchunks) {
+      cl_j_.resize(nchunks);
+      cl_lanes_.resize(nchunks);
+    }
+    cl_ends_.assign(nc, 0);
+    const double half_kappa = 0.5 * kappa_;
+    const auto nch = static_cast<std::ptrdiff_t>(nchunks);
+#pragma omp parallel for schedule(dynamic, 4) if (n_members > kParallelBuild)
+    for (std::ptrdiff_t b = 0; b < nch; ++b) {
+      static thread_local std::vector<uint32_t> scratch;
+      const std::size_t c_begin = static_cast<std::size_t>(b) * kClusterChunk;
+      const std::size_t c_end = std::min(nc, c_begin + kClusterChunk);
+      cluster_chunk_avx512(*this, xq_->data(), hq_->data(), aq_->data(), half_kappa, c_begin, c_end, n_members, block,
+                           cl_j_[static_cast<std::size_t>(b)], cl_lanes_[static_cast<std::size_t>(b)],
+                           cl_ends_.data() + c_begin, scratch);
+    }
+    n_clusters_ = nc;
+  }
+#endif
 }
 
 template <int D>
@@ -277,6 +432,9 @@ template <int D>
 std::size_t NeighbourSearch<D>::bytes() const {
   std::size_t b = ends_.capacity() * sizeof(uint32_t) + block_data_.capacity() * sizeof(void*);
   for (const auto& l : block_lists_) b += l.capacity() * sizeof(uint32_t);
+  b += cl_ends_.capacity() * sizeof(uint32_t);
+  for (const auto& l : cl_j_) b += l.capacity() * sizeof(uint32_t);
+  for (const auto& l : cl_lanes_) b += l.capacity();
   for (const Level& L : levels_)
     b += (L.cell_start.capacity() + L.particles.capacity()) * sizeof(uint32_t) +
          (D * L.xc[0].capacity() + L.hs.capacity()) * sizeof(double);

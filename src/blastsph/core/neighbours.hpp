@@ -37,6 +37,7 @@ class NeighbourSearch {
     levels_ = o.levels_; n_levels_ = o.n_levels_; members_ = o.members_; level_of_ = o.level_of_;
     ends_ = o.ends_; total_pairs_ = o.total_pairs_; block_lists_ = o.block_lists_;
     n_ = o.n_; store_ = o.store_; simd_ = o.simd_; xq_ = o.xq_; hq_ = o.hq_; aq_ = o.aq_; kappa_ = o.kappa_;
+    cl_j_ = o.cl_j_; cl_lanes_ = o.cl_lanes_; cl_ends_ = o.cl_ends_; n_clusters_ = o.n_clusters_; cl_block_ = o.cl_block_;
     block_data_.resize(o.block_data_.size());
     for (std::size_t b = 0; b < block_data_.size(); ++b) block_data_[b] = block_lists_[b].data();
     return *this;
@@ -66,6 +67,41 @@ class NeighbourSearch {
     return {scratch.data(), scratch.data() + n};
   }
   bool stored() const { return store_; }
+  /// The support factor of the last build (neighbours: r < kappa (h_i + h_j) / 2).
+  double kappa() const { return kappa_; }
+  /// Candidates for all particles inside the box [lo, hi] whose h is at most
+  /// h_max: every active particle j with dist(x_j, box) < kappa (h_max +
+  /// h_j) / 2 (a superset of the union of their lists, which the caller
+  /// tests pair by pair), written to out[0, ...); returns their number.
+  /// One query for a cluster of particles instead of one per particle
+  /// (solver/cluster_pairs_avx512.hpp).
+  std::size_t query_box(const Vec<D>& lo, const Vec<D>& hi, double h_max, std::vector<uint32_t>& out) const;
+
+  /// Cluster lists (3D with the AVX-512 loops only; otherwise none): for
+  /// each cluster of eight consecutive particles [8c, 8c + 8) of the first
+  /// n_members, the particles in any member's list, with one bit per member
+  /// whose list holds it (docs/performance.md, "Cluster pairs"). Built from
+  /// the last build()'s inputs; a later build() drops them. The benchmark's
+  /// stored-list mode uses them, so that the rates stage is the cluster
+  /// pair loop alone (NumericsConfig::keep_neighbour_lists).
+  /// Without the pairs that a force loop over blocks of `block` particles
+  /// evaluates from the other side: j in [i0, 8c] (i0 = the start of the
+  /// cluster's block) is left out.
+  void build_clusters(std::size_t n_members, std::size_t block);
+  bool has_clusters() const { return n_clusters_ > 0; }
+  /// The block size the cluster lists were built for (0: none).
+  std::size_t cluster_block() const { return n_clusters_ > 0 ? cl_block_ : 0; }
+  struct ClusterList {
+    const uint32_t* j;
+    const uint8_t* lanes;
+    std::size_t n;
+  };
+  ClusterList cluster(std::size_t c) const {
+    const std::size_t k = c / kClusterChunk, first = (c % kClusterChunk) ? cl_ends_[c - 1] : 0u;
+    return {cl_j_[k].data() + first, cl_lanes_[k].data() + first, cl_ends_[c] - first};
+  }
+  /// Clusters per storage chunk.
+  static constexpr std::size_t kClusterChunk = 64;
 
   /// Particles per storage block (a power of two).
   static constexpr std::size_t kBlockBits = 9, kBlock = std::size_t{1} << kBlockBits;
@@ -116,6 +152,13 @@ class NeighbourSearch {
   const std::vector<int32_t>* aq_ = nullptr;
   double kappa_ = 0.0;
   bool simd_ = false;  // the AVX-512 row scan (core/simd.hpp), decided at build
+  // cluster lists (build_clusters): per chunk of kClusterChunk clusters the
+  // candidates and their lane bits, per cluster the end in its chunk
+  std::vector<std::vector<uint32_t>> cl_j_;
+  std::vector<std::vector<uint8_t>> cl_lanes_;
+  std::vector<uint32_t> cl_ends_;
+  std::size_t n_clusters_ = 0;
+  std::size_t cl_block_ = 0;
   /// Append the neighbours of active particle i to out[used, ...); returns the new end.
   std::size_t query(std::size_t i, std::vector<uint32_t>& out, std::size_t used) const;
 };

@@ -33,4 +33,18 @@ bool use_avx512() { return avx512_flag().load(std::memory_order_relaxed); }
 
 void set_avx512(bool on) { avx512_flag().store(on && cpu_has_avx512(), std::memory_order_relaxed); }
 
+namespace {
+std::atomic<bool>& cluster_flag() {
+  static std::atomic<bool> on{[] {
+    const char* env = std::getenv("BLASTSPH_CLUSTERS");
+    return !(env && std::strcmp(env, "off") == 0);
+  }()};
+  return on;
+}
+}  // namespace
+
+bool use_cluster_pairs() { return cluster_flag().load(std::memory_order_relaxed); }
+
+void set_cluster_pairs(bool on) { cluster_flag().store(on, std::memory_order_relaxed); }
+
 }  // namespace blastsph

@@ -36,4 +36,12 @@ bool cpu_has_avx512();
 /// Takes effect at the next neighbour build and force stage.
 void set_avx512(bool on);
 
+/// Whether the 3D fluid's vector force loop takes clusters of eight
+/// particles (solver/cluster_pairs_avx512.hpp) rather than one particle at
+/// a time (solver/block_pairs_avx512.hpp): true unless BLASTSPH_CLUSTERS=off
+/// was in the environment or set_cluster_pairs(false) was called; only
+/// where the AVX-512 loops run (use_avx512()).
+bool use_cluster_pairs();
+void set_cluster_pairs(bool on);
+
 }  // namespace blastsph

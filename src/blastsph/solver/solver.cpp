@@ -184,6 +184,9 @@ void Solver<G, K>::evaluate_rates(double t) {
   timed(1, [&] {
     open_neighbourhood();
     ns_.build(P_.x, P_.h, P_.active, kernel::kappa, store_lists());
+    // the benchmark's stored-list mode: the cluster lists too, so that the
+    // rates stage is the cluster pair loop alone (stage_rates_blocks.hpp)
+    if (cfg_.keep_neighbour_lists && D == 3) ns_.build_clusters(n_real_, pair_block_size(n_real_));
   });
   extrapolate_wall(false);
   if (cfg_.density == DensityModel::summation)

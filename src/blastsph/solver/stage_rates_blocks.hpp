@@ -28,6 +28,7 @@
 #include "blastsph/physics/momentum.hpp"
 #include "blastsph/physics/smoothing_length.hpp"
 #include "blastsph/solver/block_pairs_avx512.hpp"
+#include "blastsph/solver/cluster_pairs_avx512.hpp"
 #include "blastsph/solver/block_sums.hpp"
 #include "blastsph/solver/config.hpp"
 
@@ -78,6 +79,21 @@ inline void prefetch_list(const uint32_t* first, const uint32_t* last) {
     __builtin_prefetch(p, 0, 0);
 }
 
+/// The block's sums (records of block_sums.hpp) as the particles' rates.
+template <class G>
+inline void write_block_rates(Particles<G::dim>& P, const double* sums, std::size_t i0, std::size_t i1,
+                              bool continuity, bool benz) {
+  for (std::size_t i = i0; i < i1; ++i) {
+    if (!P.active[i]) continue;
+    const double* const si = sums + kSumStride * (i - i0);
+    for (int k = 0; k < G::dim; ++k) P.dv[i][k] = si[k];
+    P.de[i] = si[kSumDe];
+    P.drho[i] = continuity ? P.rho[i] * si[kSumCont] : 0.0;
+    P.dh[i] = benz ? physics::benz_h_rate(P.h[i], -si[kSumCont], G::h_dim) : 0.0;
+    P.mu_max[i] = si[kSumMu];
+  }
+}
+
 /// Rates of the real particles P[0, n_real) with one alpha and beta for all
 /// materials and no wall; pr = p/rho^2 and mr = m/rho per particle (ghosts
 /// included); n_materials = the run's number of materials. Returns the
@@ -106,6 +122,26 @@ PairCount stage_rates_blocks(Particles<G::dim>& P, const NeighbourSearch<G::dim>
     static thread_local std::vector<uint32_t> nb, ev, evc;
     sums_store.assign(kSumStride * (i1 - i0 + 1), 0.0);  // + a spare record (block_pairs_avx512.hpp)
     double* const sums = sums_store.data();
+#ifdef BLASTSPH_HAVE_AVX512
+    if constexpr (D == 3 && kernel::KernelAvx512<K>::available) {
+      // clusters of eight (cluster_pairs_avx512.hpp): one query per cluster,
+      // or the stored cluster lists; the blocks start at multiples of 8
+      if (simd && !contact && (!ns.stored() || ns.cluster_block() == block) && use_cluster_pairs()) {
+        static thread_local ClusterScratch sc;
+        for (std::size_t c0 = i0; c0 < i1; c0 += 8) {
+          const std::size_t nm = std::min<std::size_t>(8, i1 - c0);
+          if (ns.has_clusters())
+            cluster_pairs_stored<K>(P, ns, pr, mr, c0 / 8, nm, i0, i1, alpha, beta, own_pressure, sums, evaluations,
+                                    both_halves);
+          else
+            cluster_pairs_queried<K>(P, ns, pr, mr, c0, nm, i0, i1, alpha, beta, own_pressure, sc, sums,
+                                     evaluations, both_halves);
+        }
+        write_block_rates<G>(P, sums, i0, i1, continuity, benz);
+        continue;
+      }
+    }
+#endif
     for (std::size_t i = i0; i < i1; ++i) {
       if (!P.active[i]) continue;
       const std::size_t li = i - i0;
@@ -183,15 +219,7 @@ PairCount stage_rates_blocks(Particles<G::dim>& P, const NeighbourSearch<G::dim>
       si[kSumCont] += conti;
       si[kSumMu] = std::max(si[kSumMu], mui);
     }
-    for (std::size_t i = i0; i < i1; ++i) {
-      if (!P.active[i]) continue;
-      const double* const si = sums + kSumStride * (i - i0);
-      for (int k = 0; k < D; ++k) P.dv[i][k] = si[k];
-      P.de[i] = si[kSumDe];
-      P.drho[i] = continuity ? P.rho[i] * si[kSumCont] : 0.0;
-      P.dh[i] = benz ? physics::benz_h_rate(P.h[i], -si[kSumCont], G::h_dim) : 0.0;
-      P.mu_max[i] = si[kSumMu];
-    }
+    write_block_rates<G>(P, sums, i0, i1, continuity, benz);
   }
   return {evaluations, both_halves};
 }
