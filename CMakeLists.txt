@@ -35,22 +35,24 @@ find_package(OpenTURNS REQUIRED)  # target OT: samplers and Kriging of src/blast
 find_package(nlohmann_json 3 REQUIRED)  # JSON writing and reading (io/json, analysis/json_reader)
 find_package(PNG REQUIRED)  # PNG target maps of `blastsph study match` (study/match.cpp)
 
-execute_process(COMMAND git rev-parse --short HEAD
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-  OUTPUT_VARIABLE BLASTSPH_GIT_HASH OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT BLASTSPH_GIT_HASH)
-  set(BLASTSPH_GIT_HASH "unknown")
-endif()
-
 file(GLOB_RECURSE BLASTSPH_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/blastsph/*.cpp)
 list(FILTER BLASTSPH_LIB_SOURCES EXCLUDE REGEX "/src/blastsph/study/")
 add_library(blastsph_lib STATIC ${BLASTSPH_LIB_SOURCES})
 target_include_directories(blastsph_lib PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_compile_definitions(blastsph_lib PUBLIC BLASTSPH_VERSION="${PROJECT_VERSION}")
-# the git hash in a generated source (core/build_info.hpp), so that a new
-# commit recompiles that one file, not every object of the library
-configure_file(${CMAKE_SOURCE_DIR}/cmake/git_hash.cpp.in ${CMAKE_BINARY_DIR}/generated/git_hash.cpp @ONLY)
+# the git hash in a generated source (core/build_info.hpp), written at every
+# build by cmake/git_hash.cmake (only when it changed), so that a new commit
+# recompiles that one file, not every object of the library, and a binary
+# never names a commit older than the one it was built from
+set(BLASTSPH_GIT_HASH_ARGS -DSRC=${CMAKE_SOURCE_DIR} -DIN=${CMAKE_SOURCE_DIR}/cmake/git_hash.cpp.in
+    -DOUT=${CMAKE_BINARY_DIR}/generated/git_hash.cpp)
+execute_process(COMMAND ${CMAKE_COMMAND} ${BLASTSPH_GIT_HASH_ARGS} -P ${CMAKE_SOURCE_DIR}/cmake/git_hash.cmake)
+add_custom_target(blastsph_git_hash
+  COMMAND ${CMAKE_COMMAND} ${BLASTSPH_GIT_HASH_ARGS} -P ${CMAKE_SOURCE_DIR}/cmake/git_hash.cmake
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/git_hash.cpp
+  COMMENT "git hash for log.txt" VERBATIM)
 target_sources(blastsph_lib PRIVATE ${CMAKE_BINARY_DIR}/generated/git_hash.cpp)
+add_dependencies(blastsph_lib blastsph_git_hash)
 target_link_libraries(blastsph_lib PUBLIC OpenMP::OpenMP_CXX tomlplusplus::tomlplusplus fmt::fmt nlohmann_json::nlohmann_json)
 # HDF5 checkpoints (docs/checkpoint.md): only io/checkpoint.cpp sees the C API headers
 enable_language(C)  # FindHDF5 probes its C component with the C compiler
