@@ -167,8 +167,10 @@ int drive(ParsedDeck& parsed, const RunOptions& opt, const std::string& deck_tex
   const int threads = omp_get_max_threads();
   // which form of the vector loops runs (core/simd.hpp): results agree to
   // rounding, not bit for bit, so a run records it
-  // ("avx512-clusters": with the 3D fluid's cluster force loop)
-  const char* vector_loops = !use_avx512() ? "scalar" : use_cluster_pairs() ? "avx512-clusters" : "avx512";
+  // ("avx512-clusters": in 3D with the fluid's cluster force loop)
+  const char* vector_loops = !use_avx512()                                 ? "scalar"
+                             : use_cluster_pairs() && spec.geometry == "3d" ? "avx512-clusters"
+                                                                            : "avx512";
   say(fmt::format("blastsph {} (git {}); deck {}; geometry {}; {} particles; {} threads; {} MPI rank(s); "
                   "vector loops {}",
                   BLASTSPH_VERSION, git_hash(), spec.deck_file, spec.geometry, sim.particles.size(), threads,
