@@ -10,6 +10,7 @@
 /// loop that queries per cluster (solver/cluster_pairs_avx512.hpp).
 #include <cstddef>
 #include <cstdint>
+#include <vector>
 
 #include "blastsph/core/simd.hpp"
 #include "blastsph/core/vec.hpp"
@@ -75,6 +76,60 @@ inline bool cluster_box(const Vec<3>* x, const double* h, const int32_t* active,
     any = true;
   }
   return any;
+}
+
+/// Drops the candidates j in [i0, c0] of cand[0, n) in place (their pairs
+/// with every member of the cluster starting at c0 are evaluated from j's
+/// side, or j is c0); returns how many are left.
+BLASTSPH_AVX512 inline std::size_t drop_done(uint32_t* cand, std::size_t n, std::size_t c0, std::size_t i0) {
+  const __m512i vi0 = _mm512_set1_epi32(static_cast<int>(i0));
+  const __m512i vdone = _mm512_set1_epi32(static_cast<int>(c0 - i0));
+  std::size_t kept = 0;
+  for (std::size_t a = 0; a < n; a += 16) {
+    const std::size_t rem = n - a;
+    const __mmask16 lm = rem >= 16 ? static_cast<__mmask16>(0xFFFF) : static_cast<__mmask16>((1u << rem) - 1u);
+    const __m512i j = _mm512_maskz_loadu_epi32(lm, cand + a);
+    const __mmask16 keep = _mm512_mask_cmpgt_epu32_mask(lm, _mm512_sub_epi32(j, vi0), vdone);
+    _mm512_mask_compressstoreu_epi32(cand + kept, keep, j);
+    kept += static_cast<std::size_t>(__builtin_popcount(static_cast<unsigned>(keep)));
+  }
+  return kept;
+}
+
+/// The candidates of the cluster [c0, c0 + nm) (members from x, h, active;
+/// its block starts at i0): one box query into `scratch`
+/// (NeighbourSearch::query_box), the j in [i0, c0] dropped (drop_done), each
+/// candidate's lanes by cluster_lanes_of, a member's own lane cleared, the
+/// candidates of no lane left out (branch-free); appended to cand / lanes
+/// from `used` (both grown as needed). Returns the new end; C receives the
+/// members (C.live = 0 and nothing appended when none is active). The force
+/// loop that queries per cluster and the stored cluster lists both take
+/// their candidates from here.
+template <class NS>
+BLASTSPH_AVX512 inline std::size_t cluster_candidates(const NS& ns, const Vec<3>* x, const double* h,
+                                                      const int32_t* active, std::size_t c0, std::size_t nm,
+                                                      std::size_t i0, ClusterLanes& C,
+                                                      std::vector<uint32_t>& scratch, std::vector<uint32_t>& cand,
+                                                      std::vector<uint8_t>& lanes, std::size_t used) {
+  Vec<3> lo{}, hi{};
+  double h_max = 0.0;
+  C.live = 0;
+  if (!cluster_box(x, h, active, c0, nm, lo, hi, h_max)) return used;
+  C = cluster_lanes(x, h, active, c0, nm);
+  const ClusterLanes M = C;  // a local copy: the byte stores below may alias C, which would be reloaded per store
+  const std::size_t m = drop_done(scratch.data(), ns.query_box(lo, hi, h_max, scratch), c0, i0);
+  if (cand.size() < used + m) cand.resize(2 * (used + m) + 1024);
+  if (lanes.size() < cand.size()) lanes.resize(cand.size());
+  const double half_kappa = 0.5 * ns.kappa();
+  for (std::size_t a = 0; a < m; ++a) {
+    const uint32_t j = scratch[a];
+    __mmask8 lm = cluster_lanes_of(M, half_kappa, reinterpret_cast<const double*>(x + j), h[j]);
+    if (j - c0 < 8) lm = static_cast<__mmask8>(lm & ~(1u << (j - c0)));  // a member is not its own neighbour
+    cand[used] = j;
+    lanes[used] = static_cast<uint8_t>(lm);
+    used += lm ? 1u : 0u;
+  }
+  return used;
 }
 #endif
 

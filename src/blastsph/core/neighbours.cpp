@@ -339,37 +339,17 @@ namespace {
 /// c_begin] = each cluster's end.
 template <class NS>
 BLASTSPH_AVX512 std::size_t cluster_chunk_avx512(const NS& ns, const Vec<3>* x, const double* h,
-                                                 const int32_t* active, double half_kappa, std::size_t c_begin,
-                                                 std::size_t c_end, std::size_t n_members, std::size_t block,
-                                                 std::vector<uint32_t>& js,
+                                                 const int32_t* active, std::size_t c_begin, std::size_t c_end,
+                                                 std::size_t n_members, std::size_t block, std::vector<uint32_t>& js,
                                                  std::vector<uint8_t>& lanes, uint32_t* ends,
                                                  std::vector<uint32_t>& scratch) {
+  // sorting each list by j gained 2 % in the force loop for three times the
+  // build (not done)
   std::size_t used = 0;
   for (std::size_t c = c_begin; c < c_end; ++c) {
     const std::size_t c0 = 8 * c, nm = std::min<std::size_t>(8, n_members - c0);
-    Vec<3> lo{}, hi{};
-    double h_max = 0.0;
-    if (cluster_box(x, h, active, c0, nm, lo, hi, h_max)) {
-      const ClusterLanes C = cluster_lanes(x, h, active, c0, nm);
-      const std::size_t n = ns.query_box(lo, hi, h_max, scratch);
-      if (js.size() < used + n) {
-        js.resize(2 * (used + n) + 1024);
-        lanes.resize(js.size());
-      }
-      // without j in [i0, c0] (evaluated from j's side, or the first member);
-      // sorting them by j gained 2 % in the force loop for three times the
-      // build (not done)
-      const std::size_t i0 = c0 / block * block;
-      for (std::size_t a = 0; a < n; ++a) {
-        const uint32_t j = scratch[a];
-        __mmask8 lm = cluster_lanes_of(C, half_kappa, reinterpret_cast<const double*>(x + j), h[j]);
-        if (j - c0 < 8) lm = static_cast<__mmask8>(lm & ~(1u << (j - c0)));  // a member is not its own neighbour
-        if (j - i0 <= c0 - i0) lm = 0;
-        js[used] = j;
-        lanes[used] = static_cast<uint8_t>(lm);
-        used += lm ? 1u : 0u;
-      }
-    }
+    ClusterLanes C;
+    used = cluster_candidates(ns, x, h, active, c0, nm, c0 / block * block, C, scratch, js, lanes, used);
     ends[c - c_begin] = static_cast<uint32_t>(used);
   }
   return used;
@@ -392,14 +372,13 @@ void NeighbourSearch<D>::build_clusters(std::size_t n_members, std::size_t block
       cl_lanes_.resize(nchunks);
     }
     cl_ends_.assign(nc, 0);
-    const double half_kappa = 0.5 * kappa_;
     const auto nch = static_cast<std::ptrdiff_t>(nchunks);
 #pragma omp parallel for schedule(dynamic, 4) if (n_members > kParallelBuild)
     for (std::ptrdiff_t b = 0; b < nch; ++b) {
       static thread_local std::vector<uint32_t> scratch;
       const std::size_t c_begin = static_cast<std::size_t>(b) * kClusterChunk;
       const std::size_t c_end = std::min(nc, c_begin + kClusterChunk);
-      cluster_chunk_avx512(*this, xq_->data(), hq_->data(), aq_->data(), half_kappa, c_begin, c_end, n_members, block,
+      cluster_chunk_avx512(*this, xq_->data(), hq_->data(), aq_->data(), c_begin, c_end, n_members, block,
                            cl_j_[static_cast<std::size_t>(b)], cl_lanes_[static_cast<std::size_t>(b)],
                            cl_ends_.data() + c_begin, scratch);
     }

@@ -20,11 +20,19 @@ bool cpu_has_avx512() {
 }
 
 namespace {
+/// Whether the environment variable `name` is "off".
+bool env_off(const char* name) {
+  const char* env = std::getenv(name);
+  return env && std::strcmp(env, "off") == 0;
+}
+
 std::atomic<bool>& avx512_flag() {
-  static std::atomic<bool> on{[] {
-    const char* env = std::getenv("BLASTSPH_SIMD");
-    return cpu_has_avx512() && !(env && std::strcmp(env, "off") == 0);
-  }()};
+  static std::atomic<bool> on{cpu_has_avx512() && !env_off("BLASTSPH_SIMD")};
+  return on;
+}
+
+std::atomic<bool>& cluster_flag() {
+  static std::atomic<bool> on{!env_off("BLASTSPH_CLUSTERS")};
   return on;
 }
 }  // namespace
@@ -32,16 +40,6 @@ std::atomic<bool>& avx512_flag() {
 bool use_avx512() { return avx512_flag().load(std::memory_order_relaxed); }
 
 void set_avx512(bool on) { avx512_flag().store(on && cpu_has_avx512(), std::memory_order_relaxed); }
-
-namespace {
-std::atomic<bool>& cluster_flag() {
-  static std::atomic<bool> on{[] {
-    const char* env = std::getenv("BLASTSPH_CLUSTERS");
-    return !(env && std::strcmp(env, "off") == 0);
-  }()};
-  return on;
-}
-}  // namespace
 
 bool use_cluster_pairs() { return cluster_flag().load(std::memory_order_relaxed); }
 

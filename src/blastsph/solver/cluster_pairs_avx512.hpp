@@ -37,9 +37,10 @@
 namespace blastsph {
 
 #ifdef BLASTSPH_HAVE_AVX512
-/// Scratch of one thread: a cluster's candidates and their lane bits.
+/// Scratch of one thread: a cluster's box query, its candidates and their
+/// lane bits (cluster_candidates).
 struct ClusterScratch {
-  std::vector<uint32_t> cand;
+  std::vector<uint32_t> query, cand;
   std::vector<uint8_t> lanes;
 };
 
@@ -75,25 +76,24 @@ BLASTSPH_AVX512 inline __mmask8 cluster_block_lanes(uint32_t j, std::size_t c0, 
 /// and the members' own sums added to the block's records `sums` (indexed
 /// j - i0), the pair evaluations counted. pr = p/rho^2, mr = m/rho.
 template <class K>
-BLASTSPH_AVX512 void cluster_pair_sums(const Particles<3>& P, const double* pr, const double* mr, std::size_t c0,
-                                       std::size_t nm, __mmask8 live, std::size_t i0, std::size_t i1, double alpha,
+BLASTSPH_AVX512 void cluster_pair_sums(const Particles<3>& P, const ClusterLanes& C, const double* pr,
+                                       const double* mr, std::size_t c0, std::size_t nm, std::size_t i0,
+                                       std::size_t i1, double alpha,
                                        double beta, bool own_pressure, const uint32_t* cand, const uint8_t* lanes,
                                        std::size_t nc, double* sums, std::size_t& evaluations,
                                        std::size_t& both_halves) {
-  // the members' fields in lanes (consecutive particles: plain loads)
-  const __mmask8 in = static_cast<__mmask8>((1u << nm) - 1u);
+  // the members' fields in lanes (x and h from C; consecutive particles:
+  // plain loads)
+  const __mmask8 in = static_cast<__mmask8>((1u << nm) - 1u), live = C.live;
   const __m512d zero = _mm512_setzero_pd(), half = _mm512_set1_pd(0.5);
-  __m512d xi[3], vi[3];
+  const __m512d xi[3] = {C.x[0], C.x[1], C.x[2]};  // copies: the record stores below could alias C
+  __m512d vi[3];
   {
     const __m512i idx = _mm512_mullo_epi64(_mm512_setr_epi64(0, 1, 2, 3, 4, 5, 6, 7), _mm512_set1_epi64(3));
-    const double* const xb = reinterpret_cast<const double*>(P.x.data() + c0);
     const double* const vb = reinterpret_cast<const double*>(P.v.data() + c0);
-    for (int k = 0; k < 3; ++k) {
-      xi[k] = _mm512_mask_i64gather_pd(zero, in, idx, xb + k, 8);
-      vi[k] = _mm512_mask_i64gather_pd(zero, in, idx, vb + k, 8);
-    }
+    for (int k = 0; k < 3; ++k) vi[k] = _mm512_mask_i64gather_pd(zero, in, idx, vb + k, 8);
   }
-  const __m512d hi = _mm512_mask_loadu_pd(_mm512_set1_pd(1.0), in, P.h.data() + c0);
+  const __m512d hi = C.h;
   const __m512d ci = _mm512_maskz_loadu_pd(in, P.c.data() + c0);
   const __m512d rhoi = _mm512_mask_loadu_pd(_mm512_set1_pd(1.0), in, P.rho.data() + c0);
   const __m512d mi = _mm512_maskz_loadu_pd(in, P.m.data() + c0);
@@ -186,24 +186,6 @@ BLASTSPH_AVX512 void cluster_pair_sums(const Particles<3>& P, const double* pr, 
   }
 }
 
-/// Drops the candidates j in [i0, c0] of cand[0, n) in place (their pairs
-/// with every member are evaluated from j's side, or j is c0); returns how
-/// many are left.
-BLASTSPH_AVX512 inline std::size_t drop_done(uint32_t* cand, std::size_t n, std::size_t c0, std::size_t i0) {
-  const __m512i vi0 = _mm512_set1_epi32(static_cast<int>(i0));
-  const __m512i vdone = _mm512_set1_epi32(static_cast<int>(c0 - i0));
-  std::size_t kept = 0;
-  for (std::size_t a = 0; a < n; a += 16) {
-    const std::size_t rem = n - a;
-    const __mmask16 lm = rem >= 16 ? static_cast<__mmask16>(0xFFFF) : static_cast<__mmask16>((1u << rem) - 1u);
-    const __m512i j = _mm512_maskz_loadu_epi32(lm, cand + a);
-    const __mmask16 keep = _mm512_mask_cmpgt_epu32_mask(lm, _mm512_sub_epi32(j, vi0), vdone);
-    _mm512_mask_compressstoreu_epi32(cand + kept, keep, j);
-    kept += static_cast<std::size_t>(__builtin_popcount(static_cast<unsigned>(keep)));
-  }
-  return kept;
-}
-
 /// The cluster [c0, c0 + nm) with one query for its members' box (the
 /// default run, lists not stored): the candidates less the in-block j <= c0,
 /// each tested in the lanes with the neighbour search's own test
@@ -215,26 +197,12 @@ BLASTSPH_AVX512 void cluster_pairs_queried(const Particles<3>& P, const Neighbou
                                            std::size_t i1, double alpha, double beta, bool own_pressure,
                                            ClusterScratch& sc, double* sums, std::size_t& evaluations,
                                            std::size_t& both_halves) {
-  Vec<3> lo{}, hi{};
-  double h_max = 0.0;
-  if (!cluster_box(P.x.data(), P.h.data(), P.active.data(), c0, nm, lo, hi, h_max)) return;
-  const ClusterLanes C = cluster_lanes(P.x.data(), P.h.data(), P.active.data(), c0, nm);
-  const std::size_t n = ns.query_box(lo, hi, h_max, sc.cand);
-  if (sc.lanes.size() < n + 1) sc.lanes.resize(n + 1024);
-  uint32_t* const cand = sc.cand.data();
-  uint8_t* const lanes = sc.lanes.data();
-  const double half_kappa = 0.5 * ns.kappa();
-  const std::size_t m = drop_done(cand, n, c0, i0);
-  std::size_t kept = 0;
-  for (std::size_t a = 0; a < m; ++a) {
-    const uint32_t j = cand[a];
-    const __mmask8 lm = cluster_lanes_of(C, half_kappa, reinterpret_cast<const double*>(P.x.data() + j), P.h[j]);
-    cand[kept] = j;
-    lanes[kept] = static_cast<uint8_t>(lm);
-    kept += lm ? 1u : 0u;
-  }
-  cluster_pair_sums<K>(P, pr, mr, c0, nm, C.live, i0, i1, alpha, beta, own_pressure, cand, lanes, kept, sums,
-                       evaluations, both_halves);
+  ClusterLanes C;
+  const std::size_t n = cluster_candidates(ns, P.x.data(), P.h.data(), P.active.data(), c0, nm, i0, C, sc.query,
+                                           sc.cand, sc.lanes, 0);
+  if (!C.live) return;
+  cluster_pair_sums<K>(P, C, pr, mr, c0, nm, i0, i1, alpha, beta, own_pressure, sc.cand.data(), sc.lanes.data(), n,
+                       sums, evaluations, both_halves);
 }
 
 /// The cluster c (members [8c, 8c + nm)) from its stored cluster list
@@ -246,13 +214,11 @@ BLASTSPH_AVX512 void cluster_pairs_stored(const Particles<3>& P, const Neighbour
                                           std::size_t i1, double alpha, double beta, bool own_pressure,
                                           double* sums, std::size_t& evaluations, std::size_t& both_halves) {
   const std::size_t c0 = 8 * c;
-  __mmask8 live = 0;
-  for (std::size_t l = 0; l < nm; ++l)
-    if (P.active[c0 + l]) live = static_cast<__mmask8>(live | (1u << l));
-  if (!live) return;
+  const ClusterLanes C = cluster_lanes(P.x.data(), P.h.data(), P.active.data(), c0, nm);
+  if (!C.live) return;
   const auto L = ns.cluster(c);
-  cluster_pair_sums<K>(P, pr, mr, c0, nm, live, i0, i1, alpha, beta, own_pressure, L.j, L.lanes, L.n, sums,
-                       evaluations, both_halves);
+  cluster_pair_sums<K>(P, C, pr, mr, c0, nm, i0, i1, alpha, beta, own_pressure, L.j, L.lanes, L.n, sums, evaluations,
+                       both_halves);
 }
 #endif
 
