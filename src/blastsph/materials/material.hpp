@@ -20,6 +20,11 @@ struct Material {
   /// Monaghan viscosity coefficients; a pair uses the mean of its two materials.
   double alpha = 1.0;
   double beta = 2.0;
+  /// Pairs of two particles of this material: the second-order Riemann pair
+  /// (physics/riemann_pair.hpp, docs/theory/sph.md 16) instead of the
+  /// Monaghan viscosity (deck `pair_model = "riemann"`); alpha and beta then
+  /// only enter its pairs with other materials and the time step.
+  bool riemann = false;
   /// Programmed burn of a high explosive (docs/theory/materials.md 2); `dx` is taken per
   /// particle from its initial spacing. Absent for inert materials.
   std::optional<burn::BurnParams> burn;

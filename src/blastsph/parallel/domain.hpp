@@ -118,25 +118,29 @@ class Domain {
 
   /// Send the owners' current values of one scalar field to the halo of the
   /// last exchange (the summation density, computed after the exchange).
-  void refresh_halo(Particles<D>& P, std::vector<double> Particles<D>::*field) {
+  void refresh_halo(Particles<D>& P, std::vector<double> Particles<D>::*field) { refresh_halo_values(P.*field, 1); }
+
+  /// The same for a per-particle array of `stride` values per particle
+  /// (particle k at f[k * stride, (k + 1) * stride)), e.g. the Riemann pairs'
+  /// gradients (solver/stage_gradients.hpp).
+  void refresh_halo_values(std::vector<double>& f, std::size_t stride) {
     if (!comm::parallel()) return;
     const int R = comm::size();
-    std::vector<double>& f = P.*field;
+    const std::size_t bytes = stride * sizeof(double);
     std::vector<std::vector<char>> send(static_cast<std::size_t>(R));
     for (int r = 0; r < R; ++r) {
       const auto& list = send_[static_cast<std::size_t>(r)];
       auto& buf = send[static_cast<std::size_t>(r)];
-      buf.resize(list.size() * sizeof(double));
-      double* out = reinterpret_cast<double*>(buf.data());
-      for (std::size_t k = 0; k < list.size(); ++k) out[k] = f[list[k]];
+      buf.resize(list.size() * bytes);
+      for (std::size_t k = 0; k < list.size(); ++k) std::memcpy(buf.data() + k * bytes, &f[list[k] * stride], bytes);
     }
     const auto recv = comm::alltoallv(send);
     std::size_t at = halo_begin_;
     for (int s = 0; s < R; ++s) {
       const auto& buf = recv[static_cast<std::size_t>(s)];
-      const std::size_t n = buf.size() / sizeof(double);
+      const std::size_t n = buf.size() / bytes;
       if (n != recv_[static_cast<std::size_t>(s)]) throw std::runtime_error("halo refresh out of step with the exchange");
-      std::memcpy(&f[at], buf.data(), buf.size());
+      std::memcpy(&f[at * stride], buf.data(), buf.size());
       at += n;
     }
   }

@@ -110,6 +110,18 @@ struct RingContact {
   double plane_divergence;  ///< 2 (v_i - u* e) . G: as the in-plane part, for the smoothing length
 };
 
+/// The ring pair's terms from a solved contact state cs (p*, u* along the
+/// in-plane e = (er, ez)): the contact of two materials below, and the
+/// Riemann pair within one material (physics/riemann_pair.hpp,
+/// docs/theory/rz.md 9).
+inline RingContact ring_contact_terms(const RingKernelValue& k, double er, double ez, const ContactState& cs,
+                                      double v_ri, double v_zi, double v_rj, double rho_i, double rho_j) {
+  const double Gr = 0.5 * (k.dw_dr - k.dw_drp), Gz = k.dw_dz;
+  const double plane = 2.0 * ((v_ri - cs.u * er) * Gr + (v_zi - cs.u * ez) * Gz);
+  const double hoop = 0.5 * (v_ri + v_rj) * (k.dw_dr + k.dw_drp);
+  return {contact_pair_factor(cs.p, rho_i, rho_j), 0.5 * (plane + hoop), plane + hoop, plane};
+}
+
 inline RingContact ring_contact_pair(const RingKernelValue& k, double dr, double dz, double v_ri, double v_zi,
                                      double v_rj, double v_zj, double p_i, double rho_i, double c_i, double p_j,
                                      double rho_j, double c_j) {
@@ -117,10 +129,7 @@ inline RingContact ring_contact_pair(const RingKernelValue& k, double dr, double
   const double er = dr / len, ez = dz / len;
   const ContactState cs = acoustic_contact(p_i, v_ri * er + v_zi * ez, rho_i * c_i, p_j, v_rj * er + v_zj * ez,
                                            rho_j * c_j);
-  const double Gr = 0.5 * (k.dw_dr - k.dw_drp), Gz = k.dw_dz;
-  const double plane = 2.0 * ((v_ri - cs.u * er) * Gr + (v_zi - cs.u * ez) * Gz);
-  const double hoop = 0.5 * (v_ri + v_rj) * (k.dw_dr + k.dw_drp);
-  return {contact_pair_factor(cs.p, rho_i, rho_j), 0.5 * (plane + hoop), plane + hoop, plane};
+  return ring_contact_terms(k, er, ez, cs, v_ri, v_zi, v_rj, rho_i, rho_j);
 }
 
 }  // namespace blastsph::physics

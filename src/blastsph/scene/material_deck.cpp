@@ -166,6 +166,7 @@ std::vector<Material> parse_materials(const io::DeckTable& root, double alpha, d
     parse_strength(t, m, lib_strength);  // may set p_min from p_spall
     m.alpha = t.get_double_or("alpha", alpha, io::Range::non_negative());
     m.beta = t.get_double_or("beta", beta, io::Range::non_negative());
+    m.riemann = t.get_choice("pair_model", {"viscosity", "riemann"}, "viscosity") == "riemann";
     out.push_back(std::move(m));
   }
   if (out.empty()) throw root.error("materials", "required key is missing (at least one [[materials]] table)");

@@ -34,6 +34,7 @@ Solver<G, K>::Solver(Particles<D>& particles, std::vector<Material> materials, N
     : P_(particles), mats_(std::move(materials)), cfg_(cfg), box_lo_(box_lo), box_hi_(box_hi) {
   t_stop_ = cfg_.t_end;
   solid_ = solid::any_strength(mats_);
+  riemann_ = any_riemann(mats_);
   if (solid_) {
     if constexpr (G::axisymmetric)
       if (cfg_.rz_formulation != RzFormulation::area)
@@ -127,12 +128,12 @@ void Solver<G, K>::add_ghosts() {
   if (axis_ghosts()) {
     std::vector<SymmetryPlane> planes{kAxisPlane};
     planes.insert(planes.end(), cfg_.symmetry_planes.begin(), cfg_.symmetry_planes.end());
-    ghost_src_ = append_mirror_ghosts(P_, planes, kernel::kappa, solid_ ? &ghost_flip_ : nullptr);
+    ghost_src_ = append_mirror_ghosts(P_, planes, kernel::kappa, (solid_ || riemann_) ? &ghost_flip_ : nullptr);
     return;
   }
   if (!cfg_.walls.empty() && cfg_.wall_model == WallModel::boundary_particles) {
     // fixed boundary particles behind the wall (docs/theory/sensor.md 2.2), after the mirror ghosts
-    ghost_src_ = append_mirror_ghosts(P_, cfg_.symmetry_planes, kernel::kappa, solid_ ? &ghost_flip_ : nullptr);
+    ghost_src_ = append_mirror_ghosts(P_, cfg_.symmetry_planes, kernel::kappa, (solid_ || riemann_) ? &ghost_flip_ : nullptr);
     wall_begin_ = P_.size();
     if constexpr (D == 3)
       for (const SymmetryPlane& w : cfg_.walls) append_wall_particles(P_, n_real_, w, cfg_.wall_spacing, kernel::kappa);
@@ -142,11 +143,11 @@ void Solver<G, K>::add_ghosts() {
   if (!cfg_.walls.empty()) {  // the walls last, so their ghosts are one block (docs/theory/sensor.md 2)
     std::vector<SymmetryPlane> planes = cfg_.symmetry_planes;
     planes.insert(planes.end(), cfg_.walls.begin(), cfg_.walls.end());
-    ghost_src_ = append_mirror_ghosts(P_, planes, kernel::kappa, solid_ ? &ghost_flip_ : nullptr, &plane_begin_);
+    ghost_src_ = append_mirror_ghosts(P_, planes, kernel::kappa, (solid_ || riemann_) ? &ghost_flip_ : nullptr, &plane_begin_);
     wall_begin_ = plane_begin_[cfg_.symmetry_planes.size()];
     return;
   }
-  ghost_src_ = append_mirror_ghosts(P_, cfg_.symmetry_planes, kernel::kappa, solid_ ? &ghost_flip_ : nullptr);
+  ghost_src_ = append_mirror_ghosts(P_, cfg_.symmetry_planes, kernel::kappa, (solid_ || riemann_) ? &ghost_flip_ : nullptr);
 }
 
 template <class G, class K>
@@ -200,11 +201,18 @@ void Solver<G, K>::evaluate_rates(double t) {
   timed(3, [&] { eos(t); });
   extrapolate_wall(true);
   timed(4, [&] {
-    if constexpr (G::axisymmetric) stage_rates_rz<K>(P_, ns_, mats_, cfg_, n_real_);
+    const PairGradients<D>* grads = nullptr;
+    if (riemann_) {  // the Riemann pairs' reconstruction (solver/stage_gradients.hpp)
+      stage_pair_gradients<D, K>(P_, ns_, mats_, n_real_, G::axisymmetric, pair_grads_);
+      domain_.refresh_halo_values(pair_grads_.g, PairGradients<D>::stride);  // the owners' gradients (MPI)
+      mirror_pair_gradients<D>(pair_grads_, ghost_begin_, ghost_src_, ghost_flip_);
+      grads = &pair_grads_;
+    }
+    if constexpr (G::axisymmetric) stage_rates_rz<K>(P_, ns_, mats_, cfg_, n_real_, grads);
     else {
       if (!cfg_.walls.empty()) wall_acc_.assign(n_real_, V{});
-      const PairCount pc = cfg_.walls.empty() ? stage_rates<G, K>(P_, ns_, mats_, cfg_, n_real_)
-                                              : stage_rates<G, K>(P_, ns_, mats_, cfg_, n_real_, &wall_acc_, wall_begin_);
+      const PairCount pc = cfg_.walls.empty() ? stage_rates<G, K>(P_, ns_, mats_, cfg_, n_real_, grads)
+                                              : stage_rates<G, K>(P_, ns_, mats_, cfg_, n_real_, grads, &wall_acc_, wall_begin_);
       times_.pair_evaluations += static_cast<double>(pc.evaluations);
       times_.pair_both_halves += static_cast<double>(pc.both_halves);
     }

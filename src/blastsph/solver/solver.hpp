@@ -20,6 +20,7 @@
 #include "blastsph/solver/config.hpp"
 #include "blastsph/solver/diagnostics.hpp"
 #include "blastsph/solver/solver_interface.hpp"
+#include "blastsph/solver/stage_gradients.hpp"
 #include "blastsph/solver/stage_solid.hpp"
 
 namespace blastsph {
@@ -123,7 +124,10 @@ class Solver final : public SolverInterface<G::dim> {
   std::vector<V> wall_acc_;
   // solids (docs/theory/solids.md): only used when a material has strength
   bool solid_ = false;
-  std::vector<uint8_t> ghost_flip_;
+  std::vector<uint8_t> ghost_flip_;  // filled for solids and Riemann pairs
+  // Riemann pairs (docs/theory/sph.md 16): only when a material uses them
+  bool riemann_ = false;
+  PairGradients<D> pair_grads_;
   SolidScratch solid_scratch_;
   std::vector<physics::Sym3> s0_;  // deviator at the start (or half) of the step
   double removed_energy_ = 0.0;

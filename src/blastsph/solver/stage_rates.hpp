@@ -6,7 +6,9 @@
 /// term is a pair function in physics/; this loop owns the parallelism.
 /// Pairs of two materials use the contact forms of physics/contact_pair.hpp
 /// when interface = "contact" (docs/theory/sph.md 15), all others the forms of
-/// docs/theory/sph.md 4, 6, 7, 8.
+/// docs/theory/sph.md 4, 6, 7, 8, and pairs within a material with
+/// `pair_model = "riemann"` the Riemann pair of physics/riemann_pair.hpp with
+/// the gradients `grads` of solver/stage_gradients.hpp (docs/theory/sph.md 16).
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -21,19 +23,38 @@
 #include "blastsph/physics/continuity.hpp"
 #include "blastsph/physics/energy.hpp"
 #include "blastsph/physics/momentum.hpp"
+#include "blastsph/physics/riemann_pair.hpp"
 #include "blastsph/physics/smoothing_length.hpp"
 #include "blastsph/solver/config.hpp"
+#include "blastsph/solver/stage_gradients.hpp"
 #include "blastsph/solver/stage_rates_blocks.hpp"
 
 namespace blastsph {
 
 /// `wall_acc` (may be null): per real particle, the part of its acceleration
 /// due to the ghosts P[wall_begin, ...) of a rigid wall (docs/theory/sensor.md 2).
+/// `grads` (null if no material uses Riemann pairs): their gradients.
 /// Returns the pair evaluations (StageTimes::pair_evaluations).
+/// A Riemann pair within one material (physics/riemann_pair.hpp) seen from
+/// particle i: the same pair factor and work term as a contact pair, from
+/// the reconstructed midpoint states.
+template <int D>
+ContactTerms riemann_terms(const Particles<D>& P, const PairGradients<D>& G, std::size_t i, uint32_t j,
+                           const Vec<D>& xij, double r, const Vec<D>& gradw, double dwdr) {
+  const double rhoi = P.rho[i], rhoj = P.rho[j];
+  const Vec<D> e = (1.0 / r) * xij;
+  physics::PairSide si{P.p[i], dot(P.v[i], e), rhoi * P.c[i], 0.0, 0.0};
+  physics::PairSide sj{P.p[j], dot(P.v[j], e), rhoj * P.c[j], 0.0, 0.0};
+  G.slopes(i, xij, e, si.slope_p, si.slope_u);
+  G.slopes(j, xij, e, sj.slope_p, sj.slope_u);
+  const auto cs = physics::riemann_pair(si, sj);
+  return {physics::contact_pair_factor(cs.p, rhoi, rhoj), dot(P.v[i], gradw) - cs.u * dwdr};
+}
+
 template <class G, class K>
 PairCount stage_rates(Particles<G::dim>& P, const NeighbourSearch<G::dim>& ns,
                  const std::vector<Material>& mats, const NumericsConfig& cfg, std::size_t n_real,
-                 std::vector<Vec<G::dim>>* wall_acc = nullptr,
+                 const PairGradients<G::dim>* grads = nullptr, std::vector<Vec<G::dim>>* wall_acc = nullptr,
                  std::size_t wall_begin = std::numeric_limits<std::size_t>::max()) {
   constexpr int D = G::dim;
   // rates of the real particles only; ghosts (index >= n_real) are neighbours
@@ -63,7 +84,7 @@ PairCount stage_rates(Particles<G::dim>& P, const NeighbourSearch<G::dim>& ns,
   }
   // one alpha and beta, no wall: each pair once within blocks
   // (stage_rates_blocks.hpp, docs/performance.md)
-  if (uniform_av && !wall_acc && wall_begin == std::numeric_limits<std::size_t>::max() && !mats.empty()) {
+  if (uniform_av && !grads && !wall_acc && wall_begin == std::numeric_limits<std::size_t>::max() && !mats.empty()) {
     return stage_rates_blocks<G, K>(P, ns, cfg, n_real, pr, mr, mats[0].alpha, mats[0].beta, mats.size());
   }
   std::size_t evaluations = 0;
@@ -103,6 +124,13 @@ PairCount stage_rates(Particles<G::dim>& P, const NeighbourSearch<G::dim>& ns,
                                                     0.5 * (rhoi + P.rho[j]), alpha, beta);
       const double rhoj = P.rho[j];
       mu_max = std::max(mu_max, visc.mu);  // the viscous step limit stays, also for contact pairs
+      if (grads && mi.riemann && P.mat[j] == P.mat[i] && j < wall_begin) {
+        const ContactTerms ct = riemann_terms<D>(P, *grads, static_cast<std::size_t>(i), j, xij, r, gradw, dwdr);
+        acc -= (P.m[j] * ct.f) * gradw;
+        de += P.m[j] * ct.f * ct.wg;
+        cont += 2.0 * physics::continuity_pair(P.m[j], rhoj, ct.wg);
+        continue;
+      }
       if (contact && P.mat[j] != P.mat[i]) {
         const ContactTerms ct = contact_terms<D>(P, static_cast<std::size_t>(i), j, xij, r, gradw, dwdr);
         const Vec<D> aij = (P.m[j] * ct.f) * gradw;

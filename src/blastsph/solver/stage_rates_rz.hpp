@@ -26,11 +26,13 @@
 #include "blastsph/physics/axis_repulsion.hpp"
 #include "blastsph/physics/contact_pair.hpp"
 #include "blastsph/physics/energy.hpp"
+#include "blastsph/physics/riemann_pair.hpp"
 #include "blastsph/physics/rz_area.hpp"
 #include "blastsph/physics/rz_ring.hpp"
 #include "blastsph/physics/shepard.hpp"
 #include "blastsph/physics/smoothing_length.hpp"
 #include "blastsph/solver/config.hpp"
+#include "blastsph/solver/stage_gradients.hpp"
 
 namespace blastsph {
 
@@ -135,9 +137,21 @@ struct Rates {
 };
 
 /// Ring formulation, one particle (physics/rz_ring.hpp).
+/// The Riemann pair's contact state (physics/riemann_pair.hpp) of rings or
+/// area particles i, j along the in-plane e = x_ij / r.
+inline physics::ContactState riemann_state(const Particles<2>& P, const PairGradients<2>& G, std::size_t i,
+                                           uint32_t j, const Vec<2>& xij, double r) {
+  const Vec<2> e = (1.0 / r) * xij;
+  physics::PairSide si{P.p[i], dot(P.v[i], e), P.rho[i] * P.c[i], 0.0, 0.0};
+  physics::PairSide sj{P.p[j], dot(P.v[j], e), P.rho[j] * P.c[j], 0.0, 0.0};
+  G.slopes(i, xij, e, si.slope_p, si.slope_u);
+  G.slopes(j, xij, e, sj.slope_p, sj.slope_u);
+  return physics::riemann_pair(si, sj);
+}
+
 inline Rates ring_rates(const Particles<2>& P, const NeighbourSearch<2>& ns, const std::vector<Material>& mats,
                         const RingKernelTable& T, std::size_t i, bool consistent_axis, bool contact,
-                        bool own_pressure) {
+                        bool own_pressure, const PairGradients<2>* grads) {
   Rates R;
   const double ri = P.x[i][0], zi = P.x[i][1], vri = P.v[i][0], vzi = P.v[i][1];
   const double hi = P.h[i], rhoi = P.rho[i], ci = P.c[i], mi_mass = P.m[i];
@@ -170,9 +184,14 @@ inline Rates ring_rates(const Particles<2>& P, const NeighbourSearch<2>& ns, con
                                                   0.5 * (rhoi + rhoj), 0.5 * (mi.alpha + mj.alpha),
                                                   0.5 * (mi.beta + mj.beta));
     mu_max = std::max(mu_max, visc.mu);  // the viscous step limit stays, also for contact pairs
-    if (contact && P.mat[j] != P.mat[i]) {
-      const auto c = physics::ring_contact_pair(k, dr, dz, vri, vzi, vrj, vzj, P.p[i], rhoi, ci, P.p[j], rhoj,
-                                                P.c[j]);
+    const bool riemann = grads && mi.riemann && P.mat[j] == P.mat[i];
+    if (riemann || (contact && P.mat[j] != P.mat[i])) {
+      const double len = std::sqrt(r2);
+      const auto c = riemann ? physics::ring_contact_terms(k, dr / len, dz / len,
+                                                           riemann_state(P, *grads, i, j, {dr, dz}, len), vri, vzi,
+                                                           vrj, rhoi, rhoj)
+                             : physics::ring_contact_pair(k, dr, dz, vri, vzi, vrj, vzj, P.p[i], rhoi, ci, P.p[j],
+                                                          rhoj, P.c[j]);
       acc_r -= P.m[j] * c.f * k.dw_dr;
       acc_z -= P.m[j] * c.f * k.dw_dz;
       if (blend > 0.0) {
@@ -218,7 +237,7 @@ inline Rates ring_rates(const Particles<2>& P, const NeighbourSearch<2>& ns, con
 /// Area formulation, one particle (physics/rz_area.hpp).
 template <class K>
 Rates area_rates(const Particles<2>& P, const NeighbourSearch<2>& ns, const std::vector<Material>& mats,
-                 std::size_t i, bool contact, bool own_pressure) {
+                 std::size_t i, bool contact, bool own_pressure, const PairGradients<2>* grads) {
   Rates R;
   const Vec<2> xi = P.x[i], vi = P.v[i];
   const double hi = P.h[i], rhoi = P.rho[i], ci = P.c[i];
@@ -245,11 +264,13 @@ Rates area_rates(const Particles<2>& P, const NeighbourSearch<2>& ns, const std:
     const auto visc = physics::monaghan_viscosity(dot(vij, xij), r2, hij, 0.5 * (ci + P.c[j]), 0.5 * (etai + etaj),
                                                   0.5 * (mi.alpha + mj.alpha), 0.5 * (mi.beta + mj.beta));
     mu_max = std::max(mu_max, visc.mu);  // the viscous step limit stays, also for contact pairs
-    if (contact && P.mat[j] != P.mat[i]) {
+    const bool riemann = grads && mi.riemann && P.mat[j] == P.mat[i];
+    if (riemann || (contact && P.mat[j] != P.mat[i])) {
       // docs/theory/rz.md 9: p* (1/(rho_i eta_j) + 1/(rho_j eta_i)) in the pressure term, the
-      // in-plane divergence with the contact velocity u* e
-      const auto cs = physics::acoustic_contact(P.p[i], dot(vi, xij) / r, rhoi * ci, P.p[j], dot(P.v[j], xij) / r,
-                                                rhoj * P.c[j]);
+      // in-plane divergence with the contact velocity u* e (the Riemann pair: reconstructed states)
+      const auto cs = riemann ? riemann_state(P, *grads, i, j, xij, r)
+                              : physics::acoustic_contact(P.p[i], dot(vi, xij) / r, rhoi * ci, P.p[j],
+                                                          dot(P.v[j], xij) / r, rhoj * P.c[j]);
       const double f = cs.p * (1.0 / (rhoi * etaj) + 1.0 / (rhoj * etai));
       const double wg = dot(vi, gradw) - cs.u * dwdr;
       acc -= (P.m[j] * f) * gradw;
@@ -279,7 +300,7 @@ Rates area_rates(const Particles<2>& P, const NeighbourSearch<2>& ns, const std:
 /// The RZ force stage: rates of the real particles [0, n_real).
 template <class K>
 void stage_rates_rz(Particles<2>& P, const NeighbourSearch<2>& ns, const std::vector<Material>& mats,
-                    const NumericsConfig& cfg, std::size_t n_real) {
+                    const NumericsConfig& cfg, std::size_t n_real, const PairGradients<2>* grads = nullptr) {
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(n_real);
   const bool ring = cfg.rz_formulation == RzFormulation::ring;
   const bool repel = cfg.axis == AxisTreatment::dynamic_boundary;
@@ -293,8 +314,8 @@ void stage_rates_rz(Particles<2>& P, const NeighbourSearch<2>& ns, const std::ve
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     if (!P.active[i]) continue;
     const std::size_t ui = static_cast<std::size_t>(i);
-    rz::Rates R = ring ? rz::ring_rates(P, ns, mats, *T, ui, consistent_axis, contact, own_pressure)
-                       : rz::area_rates<K>(P, ns, mats, ui, contact, own_pressure);
+    rz::Rates R = ring ? rz::ring_rates(P, ns, mats, *T, ui, consistent_axis, contact, own_pressure, grads)
+                       : rz::area_rates<K>(P, ns, mats, ui, contact, own_pressure, grads);
     if (repel) R.acc[0] += physics::axis_repulsion(cfg.beta_axis, P.c[i], P.x[i][0], axis_r0 * P.h[i]);
     P.dv[i] = R.acc;
     P.de[i] = R.de;
