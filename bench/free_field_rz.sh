@@ -6,17 +6,23 @@
 # count, and prints per thread count the median particle-steps/s and wall
 # time of the runs (summary.json), with the load average before and after.
 # Writes bench/free-field-rz-<date>.csv (one row per run).
+# --pairs viscosity runs the water with the Monaghan-viscosity pairs instead
+# of the deck's Riemann pairs (docs/theory/sph.md 16), the workload of the
+# figures recorded before 2026-12-25.
 #
-# Usage: bench/free_field_rz.sh [--threads "1 2"] [--repeats 3] [--t-end 1e-4] [--exe build/blastsph]
+# Usage: bench/free_field_rz.sh [--threads "1 2"] [--repeats 3] [--t-end 1e-4] [--pairs riemann|viscosity]
+#                               [--exe build/blastsph]
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-THREADS="1 2"; REPEATS=3; T_END=1e-4; EXE="$ROOT/build/blastsph"
+THREADS="1 2"; REPEATS=3; T_END=1e-4; PAIRS=riemann; EXE="$ROOT/build/blastsph"
 while (( $# )); do
   case "$1" in
     --threads) THREADS="$2"; shift 2 ;;
     --repeats) REPEATS="$2"; shift 2 ;;
     --t-end) T_END="$2"; shift 2 ;;
     --exe) EXE="$2"; shift 2 ;;
+    --pairs) PAIRS="$2"; shift 2
+      [[ "$PAIRS" == riemann || "$PAIRS" == viscosity ]] || { echo "free_field_rz: --pairs riemann|viscosity, got '$PAIRS'" >&2; exit 2; } ;;
     -h|--help) awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "${BASH_SOURCE[0]}"; exit 0 ;;
     *) echo "free_field_rz: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
@@ -24,10 +30,12 @@ done
 TMP="$(mktemp -d)"; trap 'rm -rf "$TMP"' EXIT
 # the deck with t_end, the snapshot interval and the pictures cut to the window
 sed -e "s/^t_end = .*/t_end = $T_END/" -e "s/^interval = .*/interval = $T_END/" \
+    -e "s/^pair_model = .*/pair_model = \"$PAIRS\"/" \
     -e '/^\[\[images\]\]/,$d' "$ROOT/cases/free-field-8kg/case.toml" > "$TMP/deck.toml"
-CSV="$ROOT/bench/free-field-rz-$(date -u +%F).csv"
+grep -q "^pair_model = \"$PAIRS\"" "$TMP/deck.toml" || { echo "free_field_rz: the deck has no pair_model line" >&2; exit 2; }
+CSV="$ROOT/bench/free-field-rz-$(date -u +%F)-$PAIRS.csv"
 echo "threads,repeat,particles,steps,wall_seconds,particle_steps_per_second,load_before,load_after" > "$CSV"
-echo "blastsph $("$EXE" version | head -1); deck cases/free-field-8kg/case.toml, t_end = $T_END s; $(nproc) cores"
+echo "blastsph $("$EXE" version | head -1); deck cases/free-field-8kg/case.toml (water pairs: $PAIRS), t_end = $T_END s; $(nproc) cores"
 for t in $THREADS; do
   for r in $(seq 1 "$REPEATS"); do
     lb=$(cut -d' ' -f1 /proc/loadavg)

@@ -9,10 +9,19 @@ run to 1.9 ms (about 16,000 rings), then `blastsph gauges RUN --cole
 - the run finishes with energy error below 1 %;
 - the peak overpressure falls monotonically with R on both rays and the two
   rays agree within the axis-isotropy bound +-2 % at every R;
-- at 2 m the peak is within 10 % of Cole (the half-resolution run of the
-  full case reads +2.4 % there, the full-resolution study is in the case
-  README; 10 % is the case's acceptance figure), and the energy flux within
-  15 % (half resolution: +2.0 %);
+- at 2 m the peak is within 30 % of Cole and the energy flux within 25 %:
+  with the water's Riemann pairs (docs/theory/sph.md 16) the peak converges
+  from below at first order (full case at 2 m: -25.7 % at this dx = 25 mm,
+  -9.4 % at 12.5 mm; energy flux -18.5 / -8.8 %; case README), and this
+  cut deck reads -25.7 / -24.9 % (peak) and -20.6 / -19.5 % (energy flux)
+  on the two rays;
+- the decay constant theta fitted over the first theta (`--cole-theta`) is
+  within 15 % of Cole at 1 and 1.5 m (measured +3.3 / +8.1 % equator, +4.4
+  / +8.0 % at 45 deg): one decaying pulse, not the dispersive pulse train
+  of the viscosity form (the same deck with `pair_model = "viscosity"`:
+  no fit (NaN) at 1 m and d1.5 m, a single spike at r1.5 m, -63.4 %). At 2 m the fit at this dx takes in the shoulder the
+  front leaves 1.5 h behind it (-22.8 %); the default resolution resolves it
+  (+14.1 % at 2 m, case README);
 - gauges_cole.csv, gauges_cole.md and the per-gauge PNGs are written;
   bad use of `blastsph gauges` exits 2 naming the fault.
 
@@ -81,8 +90,8 @@ def main():
             erel = float(rows[name]["energy_flux"]) / float(rows[name]["cole_energy_flux"]) - 1.0
             print(f"{name}: peak {peak[name] / 1e6:.2f} MPa, Cole {float(rows[name]['cole_peak']) / 1e6:.2f} MPa "
                   f"({100 * rel:+.1f} %); energy flux {100 * erel:+.1f} %")
-            chk.check(abs(rel) <= 0.10, f"{name}: peak {100 * rel:+.1f} % from Cole (limit 10 %)")
-            chk.check(abs(erel) <= 0.15, f"{name}: energy flux {100 * erel:+.1f} % from Cole (limit 15 %)")
+            chk.check(abs(rel) <= 0.30, f"{name}: peak {100 * rel:+.1f} % from Cole (limit 30 %)")
+            chk.check(abs(erel) <= 0.25, f"{name}: energy flux {100 * erel:+.1f} % from Cole (limit 25 %)")
         # the window of Cole's impulse: n_theta Cole decay constants (or the reflection, earlier here)
         proc = lib.run(exe, ["gauges", out, "--cole", "--free-surface-radius", 2.5, "--cole-theta", "--no-plot"],
                        timeout=120)
@@ -90,6 +99,15 @@ def main():
             with open(os.path.join(out, "gauges_cole.csv"), encoding="utf-8") as f:
                 lim = {row["gauge"]: row["window_limit"] for row in csv.DictReader(f)}
             chk.check(set(lim.values()) == {"cut"}, f"--cole-theta windows not reported as cut: {lim}")
+            with open(os.path.join(out, "gauges_cole.csv"), encoding="utf-8") as f:
+                for row in csv.DictReader(f):
+                    if row["gauge"] in ("r1m", "r15m", "r2m", "d1m", "d15m", "d2m"):
+                        th = float(row["theta_fit"]) / float(row["cole_theta"]) - 1.0
+                        imp = float(row["impulse"]) / float(row["cole_impulse"]) - 1.0
+                        print(f"{row['gauge']}: theta {float(row['theta_fit']) * 1e3:.4f} ms ({100 * th:+.1f} %), "
+                              f"impulse over Cole's window {100 * imp:+.1f} %")
+                        if row["gauge"][1:] in ("1m", "15m"):
+                            chk.check(abs(th) <= 0.15, f"{row['gauge']}: theta {100 * th:+.1f} % from Cole (limit 15 %)")
         # bad use: exit 2 with a message naming what is wrong
         empty = os.path.join(tmp, "empty")
         os.makedirs(empty)

@@ -35,9 +35,9 @@ namespace blastsph::physics {
 /// into a spike) and minmod (docs/theory/underwater.md, "Riemann pairs in the
 /// water").
 inline double limited_slope(double s, double d) {
-  if (!(s * d > 0.0)) return 0.0;
-  const double a = std::min({2.0 * std::abs(s), 2.0 * std::abs(d), 0.5 * std::abs(s + d)});
-  return s > 0.0 ? a : -a;
+  // written without branches: the sign test is data-dependent in every pair
+  const double a = std::min(std::min(2.0 * std::abs(s), 2.0 * std::abs(d)), 0.5 * std::abs(s + d));
+  return s * d > 0.0 ? std::copysign(a, s) : 0.0;
 }
 
 /// One side of the pair: its pressure and normal velocity u = v . e, their

@@ -16,6 +16,7 @@
 /// the mirrored components' signs flipped; halo particles (MPI) get their
 /// owners' values; other ghosts (wall particles) have none and their pairs
 /// use zero slopes (first order).
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <numbers>
@@ -35,6 +36,7 @@ template <int D>
 struct PairGradients {
   static constexpr int stride = D + D * D;
   std::vector<double> g;
+  std::vector<double> volume;  ///< scratch of stage_pair_gradients: V_j per particle
   const double* p(std::size_t i) const { return &g[i * stride]; }
   const double* v(std::size_t i, int a) const { return &g[i * stride + D + a * D]; }
   /// grad q . x for a gradient row q.
@@ -68,11 +70,16 @@ void stage_pair_gradients(const Particles<D>& P, const NeighbourSearch<D>& ns, c
   constexpr int S = PairGradients<D>::stride;
   out.g.assign(P.size() * S, 0.0);
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(n_real);
-  auto volume = [&](std::size_t j) {
-    if (!rz) return P.m[j] / P.rho[j];
+  // the neighbours' volumes, once per particle instead of a division per pair
+  std::vector<double>& vol_of = out.volume;
+  vol_of.resize(P.size());
+  const std::ptrdiff_t n_all = static_cast<std::ptrdiff_t>(P.size());
+#pragma omp parallel for schedule(static) if (n_all > kOmpMinParticles)
+  for (std::ptrdiff_t jj = 0; jj < n_all; ++jj) {
+    const std::size_t j = static_cast<std::size_t>(jj);
     const double r = std::max(std::abs(P.x[j][0]), 1e-6 * P.h[j]);
-    return P.m[j] / (2.0 * std::numbers::pi * r * P.rho[j]);
-  };
+    vol_of[j] = rz ? P.m[j] / (2.0 * std::numbers::pi * r * P.rho[j]) : P.m[j] / P.rho[j];
+  }
 #pragma omp parallel for schedule(guided, 256) if (n > kOmpMinParticles)
   for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
     const std::size_t i = static_cast<std::size_t>(ii);
@@ -87,7 +94,7 @@ void stage_pair_gradients(const Particles<D>& P, const NeighbourSearch<D>& ns, c
       const double r = std::sqrt(norm2(xij));
       if (r <= 0.0) continue;
       const Vec<D> gradw = (K::dw(r, 0.5 * (P.h[i] + P.h[j])) / r) * xij;
-      const double vol = volume(j);
+      const double vol = vol_of[j];
       // velocity_gradient_pair takes (v_i - v_j) and the pair's m/rho: give it vol via m = vol, rho = 1
       physics::velocity_gradient_pair<D>(Lv, vol, 1.0, P.v[i] - P.v[j], gradw);
       physics::kernel_moment_pair<D>(M, vol, 1.0, xij, gradw);
