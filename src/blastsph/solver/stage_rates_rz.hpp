@@ -139,7 +139,7 @@ struct Rates {
 /// Ring formulation, one particle (physics/rz_ring.hpp).
 /// The Riemann pair's contact state (physics/riemann_pair.hpp) of rings or
 /// area particles i, j along the in-plane e = x_ij / r.
-inline physics::ContactState riemann_state(const Particles<2>& P, const PairGradients<2>& G, std::size_t i,
+[[gnu::always_inline]] inline physics::ContactState riemann_state(const Particles<2>& P, const PairGradients<2>& G, std::size_t i,
                                            uint32_t j, const Vec<2>& xij, double r) {
   const Vec<2> e = (1.0 / r) * xij;
   physics::PairSide si{P.p[i], dot(P.v[i], e), P.rho[i] * P.c[i], 0.0, 0.0};
