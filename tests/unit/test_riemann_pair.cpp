@@ -227,19 +227,28 @@ void expect_conserved(const Particles<D>& P, int first_component) {
   EXPECT_LT(std::abs(energy), 1e-12 * energy_scale);
 }
 
+/// One Riemann material, its neighbour lists and gradients.
+template <int D, class K>
+struct RiemannSetup {
+  std::vector<Material> mats;
+  NumericsConfig cfg;
+  NeighbourSearch<D> ns;
+  PairGradients<D> G;
+  RiemannSetup(const Particles<D>& P, bool rz) : mats(1) {
+    mats[0].riemann = true;
+    cfg.density = DensityModel::continuity;
+    ns.build(P.x, P.h, P.active, 2.0, true);
+    stage_pair_gradients<D, K>(P, ns, mats, P.size(), rz, G);
+  }
+};
+
 }  // namespace
 
 TEST(RiemannPair, Conserves3D) {
   using K = kernel::CubicSpline<3>;
   Particles<3> P = jittered_cloud<3>(9, 5, false);
-  std::vector<Material> mats(1);
-  mats[0].riemann = true;
-  NumericsConfig cfg;
-  cfg.density = DensityModel::continuity;
-  NeighbourSearch<3> ns;
-  ns.build(P.x, P.h, P.active, 2.0, true);
-  PairGradients<3> G;
-  stage_pair_gradients<3, K>(P, ns, mats, P.size(), false, G);
+  RiemannSetup<3, K> s(P, false);
+  auto& [mats, cfg, ns, G] = s;
   stage_rates<Geom3D, K>(P, ns, mats, cfg, P.size(), &G);
   expect_conserved<3>(P, 0);
   // the Riemann branch was taken: without gradients (the viscosity form) the rates differ
@@ -253,17 +262,11 @@ TEST(RiemannPair, Conserves3D) {
 TEST(RiemannPair, ConservesRZRing) {
   using K = kernel::CubicSpline<2>;
   Particles<2> P = jittered_cloud<2>(14, 9, true);
-  std::vector<Material> mats(1);
-  mats[0].riemann = true;
-  NumericsConfig cfg;
-  cfg.density = DensityModel::continuity;
+  RiemannSetup<2, K> s(P, true);
+  auto& [mats, cfg, ns, G] = s;
   cfg.rz_formulation = RzFormulation::ring;
   cfg.axis = AxisTreatment::mirror;  // ring formulation: no ghosts, no repulsion
   cfg.axis_gradient = AxisGradient::conservative;
-  NeighbourSearch<2> ns;
-  ns.build(P.x, P.h, P.active, 2.0, true);
-  PairGradients<2> G;
-  stage_pair_gradients<2, K>(P, ns, mats, P.size(), true, G);
   stage_rates_rz<K>(P, ns, mats, cfg, P.size(), &G);
   expect_conserved<2>(P, 1);  // z-momentum (the hoop stress takes r-momentum)
 }
