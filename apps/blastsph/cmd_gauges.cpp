@@ -56,8 +56,18 @@ int run_gauges(const GaugesArgs& a) {
     const theory::ColeConstants* constants = theory::find_cole_constants(which);
     if (constants == nullptr)
       return fail(fmt::format("no Cole constants for explosive '{}' (give --explosive; known: tnt)", which), 2);
-    const auto records = an::read_gauge_records(dir);
+    auto records = an::read_gauge_records(dir);
     if (records.empty()) return fail(dir.string() + "/gauge_summary.csv: no gauges", 2);
+    // a gauge inside the charge (e.g. one reading the products at the centre) has no Cole figures
+    const double r_charge = an::charge_radius(charge);
+    std::erase_if(records, [&](const an::GaugeRecord& g) {
+      const double R = an::gauge_distance(g, charge);
+      if (R >= r_charge) return false;
+      fmt::print(stderr, "blastsph gauges: gauge '{}' at R = {:.4g} m is inside the charge (radius {:.4g} m): left out\n",
+                 g.name, R, r_charge);
+      return true;
+    });
+    if (records.empty()) return fail("every gauge is inside the charge: nothing to compare with Cole", 2);
     an::CutRule cut;
     cut.free_surface_radius = a.free_surface;
     cut.at_zero = a.cut_at_zero;

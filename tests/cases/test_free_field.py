@@ -22,7 +22,8 @@ run to 1.9 ms (about 16,000 rings), then `blastsph gauges RUN --cole
   no fit (NaN) at 1 m and d1.5 m, a single spike at r1.5 m, -63.4 %). At 2 m the fit at this dx takes in the shoulder the
   front leaves 1.5 h behind it (-22.8 %); the default resolution resolves it
   (+14.1 % at 2 m, case README);
-- gauges_cole.csv, gauges_cole.md and the per-gauge PNGs are written;
+- gauges_cole.csv, gauges_cole.md and the per-gauge PNGs are written; a
+  gauge at the centre (in the products) is left out with a message;
   bad use of `blastsph gauges` exits 2 naming the fault.
 
     /usr/bin/python3 tests/cases/test_free_field.py PATH_TO_BLASTSPH SOURCE_DIR
@@ -54,6 +55,10 @@ def main():
         if not chk.check(a in text, f"deck lacks {a}"):
             chk.finish()
         text = text.replace(a, b, 1)
+    # a gauge in the products at the centre: inside the charge, left out of the Cole tables
+    if not chk.check("[numerics]" in text, "deck lacks [numerics]"):
+        chk.finish()
+    text = text.replace("[numerics]", '[[gauges]]\nname = "c0"\nposition = [0.0, 0.0]\nmaterial = "tnt"\n\n[numerics]', 1)
     with lib.tempdir("freefield") as tmp:
         deck = lib.write(os.path.join(tmp, "ff.toml"), text)
         out = os.path.join(tmp, "run")
@@ -66,10 +71,13 @@ def main():
         proc = lib.run(exe, ["gauges", out, "--cole", "--free-surface-radius", 2.5], timeout=120)
         if not chk.check(proc.returncode == 0, f"gauges --cole failed: {lib.describe(proc)}"):
             chk.finish()
+        chk.check("'c0'" in proc.stderr and "inside the charge" in proc.stderr,
+                  f"gauge c0 at the centre not reported as inside the charge: {lib.describe(proc)}")
         rows = {}
         with open(os.path.join(out, "gauges_cole.csv"), encoding="utf-8") as f:
             for row in csv.DictReader(f):
                 rows[row["gauge"]] = row
+        chk.check("c0" not in rows, "gauge c0 (inside the charge) in gauges_cole.csv")
         for name in ("r1m", "r15m", "r2m", "d1m", "d15m", "d2m"):
             if not chk.check(name in rows, f"gauge {name} missing from gauges_cole.csv"):
                 chk.finish()

@@ -108,3 +108,20 @@ TEST(PulseMeasures, RefusesBadRecords) {
   EXPECT_THROW(measure_pulse({0.0, 1.0, 2.0}, {5.0, 5.0, 4.0}, 1.0), std::invalid_argument);
   EXPECT_THROW(measure_pulse({0.0, 1.0, 2.0}, {0.0, 1.0, 0.0}, 0.0), std::invalid_argument);
 }
+
+#include "blastsph/analysis/gauge_cole.hpp"
+
+TEST(GaugeCole, ChargeRadiusAndGaugeDistance) {
+  // 8 kg of TNT at 1630 kg/m^3: the sphere of cases/free-field-8kg, r = 0.1054 m
+  blastsph::analysis::RunCharge c;
+  c.mass = 8.0;
+  c.explosive_density = 1630.0;
+  c.centre = {0.0, 0.5};
+  EXPECT_NEAR(blastsph::analysis::charge_radius(c), 0.10541, 5e-5);
+  blastsph::analysis::GaugeRecord g{"g", {3.0, 4.5}, {}, {}};
+  EXPECT_DOUBLE_EQ(blastsph::analysis::gauge_distance(g, c), 5.0);
+  c.explosive_density = 0.0;  // not known (an older summary.json or --mass): no gauge is left out
+  EXPECT_EQ(blastsph::analysis::charge_radius(c), 0.0);
+  blastsph::analysis::GaugeRecord g3{"g3", {1.0, 2.0, 3.0}, {}, {}};
+  EXPECT_THROW(blastsph::analysis::gauge_distance(g3, c), blastsph::analysis::InputError);
+}

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <numbers>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -107,6 +108,7 @@ RunCharge read_run_charge(const std::filesystem::path& run_dir, const ChargeOver
     c.explosive = text(*charge, "name", where);
     c.library = text(*charge, "library", where);
     c.mass = number(*charge, "mass", where);
+    c.explosive_density = number(*charge, "density", where);
     const JsonValue* x = charge->find("centroid");
     if (x != nullptr)
       for (const JsonValue& v : x->items) c.centre.push_back(v.number);
@@ -131,18 +133,27 @@ RunCharge read_run_charge(const std::filesystem::path& run_dir, const ChargeOver
   return c;
 }
 
+double charge_radius(const RunCharge& charge) {
+  if (!(charge.explosive_density > 0.0) || !(charge.mass > 0.0)) return 0.0;
+  return std::cbrt(3.0 * charge.mass / (4.0 * std::numbers::pi * charge.explosive_density));
+}
+
+double gauge_distance(const GaugeRecord& g, const RunCharge& charge) {
+  if (g.position.size() != charge.centre.size())
+    throw InputError(fmt::format("gauge '{}' has {} coordinates, the charge centre {}", g.name, g.position.size(),
+                                 charge.centre.size()));
+  double r2 = 0.0;
+  for (std::size_t k = 0; k < g.position.size(); ++k) r2 += std::pow(g.position[k] - charge.centre[k], 2);
+  return std::sqrt(r2);
+}
+
 std::vector<GaugeCole> compare_with_cole(const std::vector<GaugeRecord>& gauges, const RunCharge& charge,
                                          const theory::ColeConstants& constants, double n_theta, const CutRule& cut) {
   std::vector<GaugeCole> out;
   for (const GaugeRecord& g : gauges) {
-    if (g.position.size() != charge.centre.size())
-      throw InputError(fmt::format("gauge '{}' has {} coordinates, the charge centre {}", g.name, g.position.size(),
-                                   charge.centre.size()));
-    double r2 = 0.0;
-    for (std::size_t k = 0; k < g.position.size(); ++k) r2 += std::pow(g.position[k] - charge.centre[k], 2);
     GaugeCole row;
     row.name = g.name;
-    row.R = std::sqrt(r2);
+    row.R = gauge_distance(g, charge);
     try {
       row.measured = measure_pulse(g.t, g.p, charge.rho * charge.c, n_theta);
       double t_cut = std::numeric_limits<double>::quiet_NaN();

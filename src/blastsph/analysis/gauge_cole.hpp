@@ -38,7 +38,17 @@ struct RunCharge {
   std::vector<double> centre;   ///< charge centre [m]
   std::string medium;           ///< material whose rho c is used
   double rho = 0.0, c = 0.0;    ///< its density [kg/m^3] and sound speed [m/s] at t = 0
+  double explosive_density = 0.0;  ///< the charge's density at t = 0 [kg/m^3]; 0 if not known
 };
+
+/// Radius of a sphere of the charge's mass and density (0 if the density
+/// is not known): a gauge closer to the centre than that is inside the
+/// charge, where Cole's similitude says nothing.
+double charge_radius(const RunCharge& charge);
+
+/// Distance of a gauge from the charge centre [m] (InputError if their
+/// dimensions differ).
+double gauge_distance(const GaugeRecord& g, const RunCharge& charge);
 
 /// Overrides of what summary.json says.
 struct ChargeOverrides {
