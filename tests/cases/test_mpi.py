@@ -6,7 +6,9 @@ rank and under `mpirun -np 2` gives the same particles after 50 steps:
   after the sums), a coarse RZ underwater explosion (TNT burn in water, ring
   formulation with the dynamic-boundary axis, a gauge and a picture, which
   read the particles gathered on rank 0) and the same with the area
-  formulation and mirror axis (mirror ghosts of halo particles);
+  formulation and mirror axis (mirror ghosts of halo particles), and both
+  again with the water's Riemann pairs (their gradients on the halo and
+  the ghosts, docs/theory/sph.md 16);
 - every deck takes exactly 50 steps (dt_max below the CFL step), so the two
   runs do the same steps; particle count, ids and every mass exact; density
   within 1e-10 relative (issue 13's figure: the two runs differ only in the
@@ -173,6 +175,14 @@ def main():
             g2 = open(os.path.join(two, "gauges.csv"), encoding="utf-8").read().splitlines()
             chk.check(len(g1) == len(g2) and g1[0] == g2[0], f"gauges.csv: {len(g1)} / {len(g2)} lines")
         compare(chk, exe, src, "underwater_area", UNDERWATER.format(
+            axis='rz_formulation = "area"\naxis = "mirror"'), tmp)
+        # the water's Riemann pairs: their gradients are refreshed on the halo
+        # and mirrored onto the ghosts (of halo particles too) before the rates
+        # (a smaller charge, so that the shock is in the water within the 50 steps)
+        riemann = lib.replace_once(UNDERWATER, 'material = "water"\n', 'material = "water"\npair_model = "riemann"\n')
+        riemann = lib.replace_once(riemann, "radius = 0.1054", "radius = 0.03")
+        compare(chk, exe, src, "underwater_riemann_ring", riemann.format(axis='axis = "dynamic_boundary"'), tmp)
+        compare(chk, exe, src, "underwater_riemann_area", riemann.format(
             axis='rz_formulation = "area"\naxis = "mirror"'), tmp)
         # a guard that trips stops both ranks at the same step with the
         # one-rank message, exit 3 and the last good state as a parallel set;
