@@ -128,12 +128,12 @@ void Solver<G, K>::add_ghosts() {
   if (axis_ghosts()) {
     std::vector<SymmetryPlane> planes{kAxisPlane};
     planes.insert(planes.end(), cfg_.symmetry_planes.begin(), cfg_.symmetry_planes.end());
-    ghost_src_ = append_mirror_ghosts(P_, planes, kernel::kappa, (solid_ || riemann_) ? &ghost_flip_ : nullptr);
+    ghost_src_ = append_mirror_ghosts(P_, planes, kernel::kappa, ghost_flips());
     return;
   }
   if (!cfg_.walls.empty() && cfg_.wall_model == WallModel::boundary_particles) {
     // fixed boundary particles behind the wall (docs/theory/sensor.md 2.2), after the mirror ghosts
-    ghost_src_ = append_mirror_ghosts(P_, cfg_.symmetry_planes, kernel::kappa, (solid_ || riemann_) ? &ghost_flip_ : nullptr);
+    ghost_src_ = append_mirror_ghosts(P_, cfg_.symmetry_planes, kernel::kappa, ghost_flips());
     wall_begin_ = P_.size();
     if constexpr (D == 3)
       for (const SymmetryPlane& w : cfg_.walls) append_wall_particles(P_, n_real_, w, cfg_.wall_spacing, kernel::kappa);
@@ -143,11 +143,11 @@ void Solver<G, K>::add_ghosts() {
   if (!cfg_.walls.empty()) {  // the walls last, so their ghosts are one block (docs/theory/sensor.md 2)
     std::vector<SymmetryPlane> planes = cfg_.symmetry_planes;
     planes.insert(planes.end(), cfg_.walls.begin(), cfg_.walls.end());
-    ghost_src_ = append_mirror_ghosts(P_, planes, kernel::kappa, (solid_ || riemann_) ? &ghost_flip_ : nullptr, &plane_begin_);
+    ghost_src_ = append_mirror_ghosts(P_, planes, kernel::kappa, ghost_flips(), &plane_begin_);
     wall_begin_ = plane_begin_[cfg_.symmetry_planes.size()];
     return;
   }
-  ghost_src_ = append_mirror_ghosts(P_, cfg_.symmetry_planes, kernel::kappa, (solid_ || riemann_) ? &ghost_flip_ : nullptr);
+  ghost_src_ = append_mirror_ghosts(P_, cfg_.symmetry_planes, kernel::kappa, ghost_flips());
 }
 
 template <class G, class K>

@@ -125,6 +125,8 @@ class Solver final : public SolverInterface<G::dim> {
   // solids (docs/theory/solids.md): only used when a material has strength
   bool solid_ = false;
   std::vector<uint8_t> ghost_flip_;  // filled for solids and Riemann pairs
+  // where append_mirror_ghosts writes the ghosts' mirror flips (null: not needed)
+  std::vector<uint8_t>* ghost_flips() { return (solid_ || riemann_) ? &ghost_flip_ : nullptr; }
   // Riemann pairs (docs/theory/sph.md 16): only when a material uses them
   bool riemann_ = false;
   PairGradients<D> pair_grads_;

@@ -26,6 +26,7 @@
 #include "blastsph/core/parallel.hpp"
 #include "blastsph/core/particles.hpp"
 #include "blastsph/materials/material.hpp"
+#include "blastsph/physics/riemann_pair.hpp"
 #include "blastsph/physics/velocity_gradient.hpp"
 
 namespace blastsph {
@@ -53,6 +54,20 @@ struct PairGradients {
     for (int a = 0; a < D; ++a) su += e[a] * along(v(k, a), xij);
   }
 };
+
+/// The Riemann pair's contact state p*, u* of particles i, j along
+/// e = x_ij / r (physics/riemann_pair.hpp), from their values and slopes;
+/// the force stages of every geometry use it (in RZ x_ij is in-plane).
+template <int D>
+physics::ContactState riemann_state(const Particles<D>& P, const PairGradients<D>& G, std::size_t i, uint32_t j,
+                                    const Vec<D>& xij, double r) {
+  const Vec<D> e = (1.0 / r) * xij;
+  physics::PairSide si{P.p[i], dot(P.v[i], e), P.rho[i] * P.c[i], 0.0, 0.0};
+  physics::PairSide sj{P.p[j], dot(P.v[j], e), P.rho[j] * P.c[j], 0.0, 0.0};
+  G.slopes(i, xij, e, si.slope_p, si.slope_u);
+  G.slopes(j, xij, e, sj.slope_p, sj.slope_u);
+  return physics::riemann_pair(si, sj);
+}
 
 /// True if any material uses Riemann pairs.
 inline bool any_riemann(const std::vector<Material>& mats) {

@@ -23,7 +23,6 @@
 #include "blastsph/physics/continuity.hpp"
 #include "blastsph/physics/energy.hpp"
 #include "blastsph/physics/momentum.hpp"
-#include "blastsph/physics/riemann_pair.hpp"
 #include "blastsph/physics/smoothing_length.hpp"
 #include "blastsph/solver/config.hpp"
 #include "blastsph/solver/stage_gradients.hpp"
@@ -31,26 +30,20 @@
 
 namespace blastsph {
 
+/// A Riemann pair within one material (physics/riemann_pair.hpp) seen from
+/// particle i: the same pair factor and work term as a contact pair
+/// (contact_terms), from the reconstructed midpoint states.
+template <int D>
+ContactTerms riemann_terms(const Particles<D>& P, const PairGradients<D>& G, std::size_t i, uint32_t j,
+                           const Vec<D>& xij, double r, const Vec<D>& gradw, double dwdr) {
+  const auto cs = riemann_state<D>(P, G, i, j, xij, r);
+  return {physics::contact_pair_factor(cs.p, P.rho[i], P.rho[j]), dot(P.v[i], gradw) - cs.u * dwdr};
+}
+
 /// `wall_acc` (may be null): per real particle, the part of its acceleration
 /// due to the ghosts P[wall_begin, ...) of a rigid wall (docs/theory/sensor.md 2).
 /// `grads` (null if no material uses Riemann pairs): their gradients.
 /// Returns the pair evaluations (StageTimes::pair_evaluations).
-/// A Riemann pair within one material (physics/riemann_pair.hpp) seen from
-/// particle i: the same pair factor and work term as a contact pair, from
-/// the reconstructed midpoint states.
-template <int D>
-ContactTerms riemann_terms(const Particles<D>& P, const PairGradients<D>& G, std::size_t i, uint32_t j,
-                           const Vec<D>& xij, double r, const Vec<D>& gradw, double dwdr) {
-  const double rhoi = P.rho[i], rhoj = P.rho[j];
-  const Vec<D> e = (1.0 / r) * xij;
-  physics::PairSide si{P.p[i], dot(P.v[i], e), rhoi * P.c[i], 0.0, 0.0};
-  physics::PairSide sj{P.p[j], dot(P.v[j], e), rhoj * P.c[j], 0.0, 0.0};
-  G.slopes(i, xij, e, si.slope_p, si.slope_u);
-  G.slopes(j, xij, e, sj.slope_p, sj.slope_u);
-  const auto cs = physics::riemann_pair(si, sj);
-  return {physics::contact_pair_factor(cs.p, rhoi, rhoj), dot(P.v[i], gradw) - cs.u * dwdr};
-}
-
 template <class G, class K>
 PairCount stage_rates(Particles<G::dim>& P, const NeighbourSearch<G::dim>& ns,
                  const std::vector<Material>& mats, const NumericsConfig& cfg, std::size_t n_real,
@@ -124,15 +117,12 @@ PairCount stage_rates(Particles<G::dim>& P, const NeighbourSearch<G::dim>& ns,
                                                     0.5 * (rhoi + P.rho[j]), alpha, beta);
       const double rhoj = P.rho[j];
       mu_max = std::max(mu_max, visc.mu);  // the viscous step limit stays, also for contact pairs
-      if (grads && mi.riemann && P.mat[j] == P.mat[i] && j < wall_begin) {
-        const ContactTerms ct = riemann_terms<D>(P, *grads, static_cast<std::size_t>(i), j, xij, r, gradw, dwdr);
-        acc -= (P.m[j] * ct.f) * gradw;
-        de += P.m[j] * ct.f * ct.wg;
-        cont += 2.0 * physics::continuity_pair(P.m[j], rhoj, ct.wg);
-        continue;
-      }
-      if (contact && P.mat[j] != P.mat[i]) {
-        const ContactTerms ct = contact_terms<D>(P, static_cast<std::size_t>(i), j, xij, r, gradw, dwdr);
+      // a Riemann pair (never with a wall's boundary particles) or a contact pair
+      const bool riemann = grads && mi.riemann && P.mat[j] == P.mat[i] && j < wall_begin;
+      if (riemann || (contact && P.mat[j] != P.mat[i])) {
+        const std::size_t ui = static_cast<std::size_t>(i);
+        const ContactTerms ct = riemann ? riemann_terms<D>(P, *grads, ui, j, xij, r, gradw, dwdr)
+                                        : contact_terms<D>(P, ui, j, xij, r, gradw, dwdr);
         const Vec<D> aij = (P.m[j] * ct.f) * gradw;
         acc -= aij;
         if (j >= wall_begin) acc_wall -= aij;

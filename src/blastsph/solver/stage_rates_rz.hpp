@@ -26,7 +26,6 @@
 #include "blastsph/physics/axis_repulsion.hpp"
 #include "blastsph/physics/contact_pair.hpp"
 #include "blastsph/physics/energy.hpp"
-#include "blastsph/physics/riemann_pair.hpp"
 #include "blastsph/physics/rz_area.hpp"
 #include "blastsph/physics/rz_ring.hpp"
 #include "blastsph/physics/shepard.hpp"
@@ -137,18 +136,6 @@ struct Rates {
 };
 
 /// Ring formulation, one particle (physics/rz_ring.hpp).
-/// The Riemann pair's contact state (physics/riemann_pair.hpp) of rings or
-/// area particles i, j along the in-plane e = x_ij / r.
-[[gnu::always_inline]] inline physics::ContactState riemann_state(const Particles<2>& P, const PairGradients<2>& G, std::size_t i,
-                                           uint32_t j, const Vec<2>& xij, double r) {
-  const Vec<2> e = (1.0 / r) * xij;
-  physics::PairSide si{P.p[i], dot(P.v[i], e), P.rho[i] * P.c[i], 0.0, 0.0};
-  physics::PairSide sj{P.p[j], dot(P.v[j], e), P.rho[j] * P.c[j], 0.0, 0.0};
-  G.slopes(i, xij, e, si.slope_p, si.slope_u);
-  G.slopes(j, xij, e, sj.slope_p, sj.slope_u);
-  return physics::riemann_pair(si, sj);
-}
-
 inline Rates ring_rates(const Particles<2>& P, const NeighbourSearch<2>& ns, const std::vector<Material>& mats,
                         const RingKernelTable& T, std::size_t i, bool consistent_axis, bool contact,
                         bool own_pressure, const PairGradients<2>* grads) {
@@ -188,7 +175,7 @@ inline Rates ring_rates(const Particles<2>& P, const NeighbourSearch<2>& ns, con
     if (riemann || (contact && P.mat[j] != P.mat[i])) {
       const double len = std::sqrt(r2);
       const auto c = riemann ? physics::ring_contact_terms(k, dr / len, dz / len,
-                                                           riemann_state(P, *grads, i, j, {dr, dz}, len), vri, vzi,
+                                                           riemann_state<2>(P, *grads, i, j, {dr, dz}, len), vri, vzi,
                                                            vrj, rhoi, rhoj)
                              : physics::ring_contact_pair(k, dr, dz, vri, vzi, vrj, vzj, P.p[i], rhoi, ci, P.p[j],
                                                           rhoj, P.c[j]);
@@ -268,7 +255,7 @@ Rates area_rates(const Particles<2>& P, const NeighbourSearch<2>& ns, const std:
     if (riemann || (contact && P.mat[j] != P.mat[i])) {
       // docs/theory/rz.md 9: p* (1/(rho_i eta_j) + 1/(rho_j eta_i)) in the pressure term, the
       // in-plane divergence with the contact velocity u* e (the Riemann pair: reconstructed states)
-      const auto cs = riemann ? riemann_state(P, *grads, i, j, xij, r)
+      const auto cs = riemann ? riemann_state<2>(P, *grads, i, j, xij, r)
                               : physics::acoustic_contact(P.p[i], dot(vi, xij) / r, rhoi * ci, P.p[j],
                                                           dot(P.v[j], xij) / r, rhoj * P.c[j]);
       const double f = cs.p * (1.0 / (rhoi * etaj) + 1.0 / (rhoj * etai));
